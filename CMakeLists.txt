@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+project(gl_shading_sandbox LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+# Every dependency is a Debian 12 package (scripts/install-deps installs them).
+find_package(PkgConfig REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
+find_package(glm REQUIRED)
+find_package(GTest REQUIRED)
+find_package(tinyobjloader REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+# OSMesa: header only at build time; the library is dlopen'ed at run time.
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+
+include(cmake/Glad.cmake)
+
+# Resource root compiled in, so no path depends on the working directory.
+set(SANDBOX_SOURCE_ROOT "${CMAKE_SOURCE_DIR}")
+
+add_subdirectory(common)
+include(cmake/Lab.cmake)
+add_subdirectory(labs)
+add_subdirectory(bench)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,13 @@
+# The framework library every lab links. One folder per concern; each folder's
+# sources are picked up here so adding a file needs no edit.
+file(GLOB_RECURSE COMMON_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+add_library(sandbox_common STATIC ${COMMON_SOURCES})
+target_include_directories(sandbox_common PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(sandbox_common PRIVATE "${OSMESA_INCLUDE_DIR}")
+target_compile_definitions(sandbox_common PUBLIC
+  SANDBOX_SOURCE_ROOT="${SANDBOX_SOURCE_ROOT}"
+  GLFW_INCLUDE_NONE)
+target_compile_options(sandbox_common PRIVATE -Wall -Wextra)
+target_link_libraries(sandbox_common
+  PUBLIC glad glm::glm
+  PRIVATE glfw PkgConfig::EGL PkgConfig::STB tinyobjloader::tinyobjloader ${CMAKE_DL_LIBS})

@@ -1,0 +1,73 @@
+#pragma once
+// A GL 3.3+ core context from one of several back-ends, chosen at run time.
+//   glfw   : a window (needs DISPLAY or WAYLAND_DISPLAY)
+//   egl    : EGL on Mesa's surfaceless platform, or the EGL device platform when a
+//            hardware device exists (SANDBOX_EGL_PLATFORM=auto|device|surfaceless)
+//   osmesa : libOSMesa, loaded with dlopen at run time (Mesa 25.1 removed it)
+// Headless back-ends have no default framebuffer worth drawing to: the App draws into a
+// framework-owned FBO that stands in for the screen.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sandbox {
+
+enum class Backend { Auto, Glfw, Egl, OSMesa };
+
+// "auto", "glfw", "egl", "osmesa" -> Backend; throws UsageError naming the value otherwise.
+Backend parseBackend(const std::string& name);
+std::string backendName(Backend b);
+// Auto resolves to Glfw when a display is set, else to the first headless back-end that starts.
+bool displayAvailable();
+
+struct ContextOptions {
+    Backend backend = Backend::Auto;
+    int width = 512;
+    int height = 512;
+    std::string title = "GL Shading Sandbox";
+    bool visible = true;  // glfw only
+};
+
+// Input events a window reports; headless contexts never call them.
+struct WindowCallbacks {
+    std::function<void(int key)> onKey;                  // GLFW key code
+    std::function<void(double dx, double dy, bool left)> onDrag;  // pixels
+    std::function<void(double dy)> onScroll;
+    std::function<void(int w, int h)> onResize;          // framebuffer pixels
+};
+
+class Context {
+public:
+    virtual ~Context() = default;
+    virtual Backend backend() const = 0;
+    // A short description of the back-end variant, e.g. "egl (surfaceless)".
+    virtual std::string description() const = 0;
+    virtual bool headless() const = 0;
+    // Window: poll events and report whether the user asked to close. Headless: false.
+    virtual bool shouldClose() { return false; }
+    virtual void pollEvents() {}
+    virtual void swapBuffers() {}
+    virtual void setCallbacks(const WindowCallbacks&) {}
+    virtual void requestClose() {}
+    // Size of the default framebuffer in pixels (window) or the requested size (headless).
+    virtual void framebufferSize(int& w, int& h) const = 0;
+};
+
+// Creates the context, makes it current and loads GL through glad.
+// Throws ContextError naming the back-end, the reason and the other back-ends.
+std::unique_ptr<Context> createContext(const ContextOptions& options);
+
+// Back-end constructors (one file each); used by createContext.
+std::unique_ptr<Context> createGlfwContext(const ContextOptions& options);
+std::unique_ptr<Context> createEglContext(const ContextOptions& options);
+std::unique_ptr<Context> createOSMesaContext(const ContextOptions& options);
+
+struct GLInfo {
+    std::string version, renderer, vendor, glsl;
+    int maxRenderbufferSize = 0;
+    int maxTextureSize = 0;
+};
+GLInfo queryGLInfo();
+
+}  // namespace sandbox

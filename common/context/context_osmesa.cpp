@@ -1,0 +1,101 @@
+// OSMesa back-end: libOSMesa is opened with dlopen, never linked, so a machine without it
+// (Mesa >= 25.1 removed OSMesa) still runs every other back-end.
+#include <dlfcn.h>
+
+#include <vector>
+
+#include "context/context.h"
+#include "context/gl_loader.h"
+#include "core/error.h"
+// After glad (context/gl_loader.h): osmesa.h's own #include <GL/gl.h> is then a no-op.
+#include <GL/osmesa.h>
+
+namespace sandbox {
+namespace {
+
+constexpr const char* kLibraryNames[] = {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"};
+constexpr int kDepthBits = 24;
+constexpr int kGLMajor = 3, kGLMinor = 3;
+
+struct OSMesaApi {
+    void* library = nullptr;
+    decltype(&OSMesaCreateContextAttribs) createContextAttribs = nullptr;
+    decltype(&OSMesaMakeCurrent) makeCurrent = nullptr;
+    decltype(&OSMesaGetProcAddress) getProcAddress = nullptr;
+    decltype(&OSMesaDestroyContext) destroyContext = nullptr;
+};
+
+// glad wants GLADapiproc(const char*); OSMesa's getter has its own pointer type.
+OSMesaApi* gApi = nullptr;
+GLADapiproc osmesaGetProc(const char* name) {
+    return reinterpret_cast<GLADapiproc>(gApi->getProcAddress(name));
+}
+
+const char* kOthers = "try --gl egl (EGL surfaceless) or --gl glfw with a display";
+
+OSMesaApi& loadApi() {
+    static OSMesaApi api;
+    if (api.library) return api;
+    std::string tried;
+    for (const char* name : kLibraryNames) {
+        api.library = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+        if (api.library) break;
+        tried += std::string(tried.empty() ? "" : ", ") + name;
+    }
+    if (!api.library)
+        throw ContextError("osmesa: libOSMesa not found (tried " + tried +
+                           "; Mesa 25.1 and later no longer ship it); " + kOthers);
+    auto sym = [&](auto& fn, const char* name) {
+        fn = reinterpret_cast<std::remove_reference_t<decltype(fn)>>(dlsym(api.library, name));
+        if (!fn) throw ContextError(std::string("osmesa: libOSMesa lacks ") + name + "; " + kOthers);
+    };
+    sym(api.createContextAttribs, "OSMesaCreateContextAttribs");
+    sym(api.makeCurrent, "OSMesaMakeCurrent");
+    sym(api.getProcAddress, "OSMesaGetProcAddress");
+    sym(api.destroyContext, "OSMesaDestroyContext");
+    return api;
+}
+
+class OSMesaContextImpl : public Context {
+public:
+    explicit OSMesaContextImpl(const ContextOptions& options)
+        : api_(loadApi()), width_(options.width), height_(options.height) {
+        const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA,
+                               OSMESA_DEPTH_BITS, kDepthBits,
+                               OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                               OSMESA_CONTEXT_MAJOR_VERSION, kGLMajor,
+                               OSMESA_CONTEXT_MINOR_VERSION, kGLMinor,
+                               0};
+        context_ = api_.createContextAttribs(attribs, nullptr);
+        if (!context_)
+            throw ContextError("osmesa: cannot create a GL 3.3 core context; " + std::string(kOthers));
+        // OSMesa needs a colour buffer to make the context current. Rendering goes to the
+        // App's screen FBO, so one pixel is enough.
+        buffer_.resize(4);
+        if (!api_.makeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1))
+            throw ContextError("osmesa: OSMesaMakeCurrent failed; " + std::string(kOthers));
+        gApi = &api_;
+        loadGLFunctions(osmesaGetProc, "osmesa");
+    }
+    ~OSMesaContextImpl() override {
+        if (context_) api_.destroyContext(context_);
+    }
+    Backend backend() const override { return Backend::OSMesa; }
+    std::string description() const override { return "osmesa (libOSMesa, dlopen)"; }
+    bool headless() const override { return true; }
+    void framebufferSize(int& w, int& h) const override { w = width_; h = height_; }
+
+private:
+    OSMesaApi& api_;
+    OSMesaContext context_ = nullptr;
+    std::vector<unsigned char> buffer_;
+    int width_, height_;
+};
+
+}  // namespace
+
+std::unique_ptr<Context> createOSMesaContext(const ContextOptions& options) {
+    return std::make_unique<OSMesaContextImpl>(options);
+}
+
+}  // namespace sandbox
