@@ -40,7 +40,7 @@ std::unique_ptr<Context> createContext(const ContextOptions& options) {
         case Backend::OSMesa: return createOSMesaContext(options);
         case Backend::Auto: break;
     }
-    if (displayAvailable()) return createGlfwContext(options);
+    if (options.visible && displayAvailable()) return createGlfwContext(options);
     // Headless: EGL first (maintained in Mesa), OSMesa when EGL cannot start.
     try {
         return createEglContext(options);

@@ -18,7 +18,8 @@ enum class Backend { Auto, Glfw, Egl, OSMesa };
 // "auto", "glfw", "egl", "osmesa" -> Backend; throws UsageError naming the value otherwise.
 Backend parseBackend(const std::string& name);
 std::string backendName(Backend b);
-// Auto resolves to Glfw when a display is set, else to the first headless back-end that starts.
+// Auto resolves to Glfw when a window is wanted and a display is set, else to the first
+// headless back-end that starts: egl, then osmesa.
 bool displayAvailable();
 
 struct ContextOptions {
@@ -26,7 +27,9 @@ struct ContextOptions {
     int width = 512;
     int height = 512;
     std::string title = "GL Shading Sandbox";
-    bool visible = true;  // glfw only
+    // A window is wanted. With Backend::Auto, false picks a headless back-end even when a
+    // display exists; with Backend::Glfw, false opens a hidden window.
+    bool visible = true;
 };
 
 // Input events a window reports; headless contexts never call them.

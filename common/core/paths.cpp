@@ -13,6 +13,10 @@ std::string& shaderRootOverride() {
     static std::string dir;
     return dir;
 }
+std::vector<std::string>& overlays() {
+    static std::vector<std::string> dirs;
+    return dirs;
+}
 }  // namespace
 
 std::string sourceRoot() {
@@ -26,6 +30,23 @@ std::string shaderRoot() {
 }
 
 void setShaderRoot(const std::string& dir) { shaderRootOverride() = dir; }
+
+void setShaderOverlays(const std::vector<std::string>& dirs) { overlays() = dirs; }
+
+std::vector<std::string> shaderSearchPath() {
+    std::vector<std::string> path = overlays();
+    path.push_back(shaderRoot());
+    return path;
+}
+
+std::string resolveShaderPath(const std::string& relative) {
+    if (std::filesystem::path(relative).is_absolute()) return relative;
+    for (const std::string& dir : shaderSearchPath()) {
+        const std::string candidate = dir + "/" + relative;
+        if (fileExists(candidate)) return candidate;
+    }
+    return shaderRoot() + "/" + relative;
+}
 
 std::string readTextFile(const std::string& path) {
     std::ifstream in(path, std::ios::binary);

@@ -2,6 +2,7 @@
 // Resource paths never depend on the working directory: the source root is compiled in,
 // SANDBOX_ROOT in the environment overrides it, and --shaders DIR overrides the shader root.
 #include <string>
+#include <vector>
 
 namespace sandbox {
 
@@ -10,6 +11,14 @@ std::string sourceRoot();
 // <root>/shaders, or the folder given to setShaderRoot (--shaders).
 std::string shaderRoot();
 void setShaderRoot(const std::string& dir);
+// Folders searched before shaderRoot() for a root-relative shader path, first match wins:
+// --solution puts shaders/solutions/ here, a graded submission puts its own shaders/ here,
+// so the student's files are swapped while every other file comes from the project.
+void setShaderOverlays(const std::vector<std::string>& dirs);
+std::vector<std::string> shaderSearchPath();  // overlays, then shaderRoot()
+// The first existing <dir>/<relative> along shaderSearchPath(); if none exists,
+// <shaderRoot()>/<relative>, so that the error names the expected place.
+std::string resolveShaderPath(const std::string& relative);
 // Reads a whole file; throws FileError naming the path when it cannot.
 std::string readTextFile(const std::string& path);
 bool fileExists(const std::string& path);
