@@ -12,7 +12,7 @@ namespace {
 const char* typeName(const Params::Value& v) {
     switch (v.index()) {
         case 0: return "number";
-        case 1: return "integer";
+        case 1: return "whole number";
         case 2: return "bool (true/false/1/0)";
         default: return "vec3 (x,y,z or one number)";
     }

@@ -2,6 +2,8 @@
 // (Mesa >= 25.1 removed OSMesa) still runs every other back-end.
 #include <dlfcn.h>
 
+#include <cstdlib>
+#include <iterator>
 #include <vector>
 
 #include "context/context.h"
@@ -36,11 +38,14 @@ const char* kOthers = "try --gl egl (EGL surfaceless) or --gl glfw with a displa
 OSMesaApi& loadApi() {
     static OSMesaApi api;
     if (api.library) return api;
+    // SANDBOX_OSMESA_LIBRARY names the library file instead, e.g. an OSMesa built by hand.
+    std::vector<std::string> names(std::begin(kLibraryNames), std::end(kLibraryNames));
+    if (const char* env = std::getenv("SANDBOX_OSMESA_LIBRARY"); env && *env) names = {env};
     std::string tried;
-    for (const char* name : kLibraryNames) {
-        api.library = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+    for (const std::string& name : names) {
+        api.library = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
         if (api.library) break;
-        tried += std::string(tried.empty() ? "" : ", ") + name;
+        tried += (tried.empty() ? "" : ", ") + name;
     }
     if (!api.library)
         throw ContextError("osmesa: libOSMesa not found (tried " + tried +
