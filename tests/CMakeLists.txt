@@ -25,7 +25,8 @@ add_executable(cli_tests ${CLI_TEST_SOURCES})
 target_link_libraries(cli_tests PRIVATE sandbox_common GTest::gtest_main)
 target_compile_definitions(cli_tests PRIVATE
   SANDBOX_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  SANDBOX_LAB_DIR="${CMAKE_BINARY_DIR}/labs")
+  SANDBOX_LAB_DIR="${CMAKE_BINARY_DIR}/bin")
+target_include_directories(cli_tests PRIVATE "${CMAKE_SOURCE_DIR}/labs/00_hello")
 get_property(lab_targets GLOBAL PROPERTY SANDBOX_LAB_TARGETS)
 if(lab_targets)
   add_dependencies(cli_tests ${lab_targets})

@@ -1,0 +1,235 @@
+#include "app/app.h"
+
+#include <GLFW/glfw3.h>  // key codes only
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+
+#include "core/error.h"
+#include "core/paths.h"
+#include "framebuffer/framebuffer.h"
+#include "gl/gl.h"
+
+namespace sandbox {
+namespace {
+
+constexpr float kOrbitDegreesPerPixel = 0.4f;
+constexpr float kZoomPerScrollStep = 0.9f;
+constexpr int kFirstViewKey = GLFW_KEY_1;
+constexpr int kMaxViewKeys = 9;
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// SANDBOX_TIMINGS=1 prints the phases of a run on stderr, for ./sandbox bench.
+bool timingsWanted() {
+    const char* env = std::getenv("SANDBOX_TIMINGS");
+    return env && std::string(env) == "1";
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string joinViewNames(const std::vector<View>& views) {
+    std::string names;
+    for (const View& v : views) names += (names.empty() ? "" : ", ") + v.name;
+    return names;
+}
+
+std::vector<View> selectViews(const Lab& lab, const Options& o) {
+    const std::vector<View> all = lab.views();
+    if (o.view.empty()) return o.out.empty() ? all : std::vector<View>{all.front()};
+    for (const View& v : all)
+        if (v.name == o.view) return {v};
+    throw UsageError("--view " + o.view + ": unknown view (this lab has: " + joinViewNames(all) + ")");
+}
+
+void configureShaderPaths(const Options& o) {
+    std::vector<std::string> overlays;
+    if (o.solution) overlays.push_back(sourceRoot() + "/shaders/solutions");
+    if (!o.shadersDir.empty()) {
+        if (!isDirectory(o.shadersDir)) throw UsageError("--shaders " + o.shadersDir + ": no such folder");
+        overlays.push_back(o.shadersDir);
+    }
+    setShaderOverlays(overlays);
+}
+
+}  // namespace
+
+App::App(const Options& options, std::unique_ptr<Context> context, Params params)
+    : options_(options), context_(std::move(context)), params_(std::move(params)) {
+    context_->framebufferSize(width_, height_);
+    if (context_->headless()) screen_ = std::make_unique<Framebuffer>(width_, height_);
+}
+
+App::~App() = default;
+
+Program& App::loadProgram(const std::string& vertexPath, const std::string& fragmentPath) {
+    programs_.push_back(Program::fromFiles(vertexPath, fragmentPath));
+    return programs_.back();
+}
+
+void App::bindScreen() const {
+    if (screen_) screen_->bind();
+    else Framebuffer::bindDefault(width_, height_);
+}
+
+Image App::readScreen() const {
+    bindScreen();
+    return screen_ ? screen_->readColor() : Framebuffer::readDefault(width_, height_);
+}
+
+std::string App::outputPath(const View& view) const {
+    return options_.out.empty() ? options_.outDir + "/" + view.name + ".png" : options_.out;
+}
+
+void App::renderFrame(Lab& lab, const View& view) {
+    bindScreen();
+    lab.render(*this, view);
+    ++frame_;
+}
+
+void App::reloadPrograms(bool force) {
+    for (Program& p : programs_) force ? p.reload() : p.reloadIfChanged();
+}
+
+void App::runHeadless(Lab& lab, const std::vector<View>& views) {
+    const int frames = std::max(options_.frames, 1);
+    std::vector<double> frameMs;
+    for (const View& view : views) {
+        for (int f = 0; f < frames; ++f) {
+            const auto start = Clock::now();
+            renderFrame(lab, view);
+            if (timingsWanted()) {
+                glFinish();
+                frameMs.push_back(msSince(start));
+            }
+        }
+        const std::string path = outputPath(view);
+        writePng(path, readScreen());
+        std::cout << path << "\n";
+    }
+    if (timingsWanted()) std::cerr << "timing frame_ms " << median(frameMs) << "\n";
+}
+
+void App::runWindow(Lab& lab, const std::vector<View>& views) {
+    size_t current = 0;
+    bool screenshot = false;
+    WindowCallbacks callbacks;
+    callbacks.onKey = [&](int key) {
+        if (key == GLFW_KEY_ESCAPE) context_->requestClose();
+        else if (key == GLFW_KEY_R) reloadPrograms(true);
+        else if (key == GLFW_KEY_S) screenshot = true;
+        else if (key >= kFirstViewKey && key < kFirstViewKey + kMaxViewKeys) {
+            const size_t index = size_t(key - kFirstViewKey);
+            if (index < views.size()) {
+                current = index;
+                std::cout << "view " << views[current].name << ": " << views[current].description << "\n";
+            }
+        }
+    };
+    callbacks.onDrag = [&](double dx, double dy, bool) {
+        camera_.orbit(float(-dx) * kOrbitDegreesPerPixel, float(dy) * kOrbitDegreesPerPixel);
+    };
+    callbacks.onScroll = [&](double dy) { camera_.zoom(std::pow(kZoomPerScrollStep, float(dy))); };
+    callbacks.onResize = [&](int w, int h) {
+        width_ = std::max(w, 1);
+        height_ = std::max(h, 1);
+    };
+    context_->setCallbacks(callbacks);
+    std::cout << "view " << views[current].name << ": " << views[current].description << "\n";
+    while (!context_->shouldClose()) {
+        context_->pollEvents();
+        reloadPrograms(false);
+        renderFrame(lab, views[current]);
+        // --frames N closes the window after N frames and saves the last one, as headless does.
+        const bool lastFrame = options_.frames > 0 && frame_ >= options_.frames;
+        if (screenshot || lastFrame) {
+            const std::string path = outputPath(views[current]);
+            writePng(path, readScreen());
+            std::cout << "saved " << path << "\n";
+            screenshot = false;
+        }
+        context_->swapBuffers();
+        if (lastFrame) break;
+    }
+}
+
+int runLab(Lab& lab, int argc, char** argv) {
+    const std::string program = lab.name();
+    try {
+        const auto startRun = Clock::now();
+        Options o = parseOptions(argc, argv);
+        Params params;
+        lab.declareParams(params);
+        if (o.help) {
+            std::cout << program << ": " << lab.summary() << "\n" << usage(argv[0]) << "Views:\n";
+            for (const View& v : lab.views()) std::cout << "  " << v.name << "  " << v.description << "\n";
+            std::cout << "Parameters (--set):\n" << (params.empty() ? "  none\n" : params.describe());
+            return 0;
+        }
+        for (const std::string& s : o.sets) params.set(s);
+        if (o.listViews) {
+            for (const View& v : lab.views()) std::cout << v.name << "  " << v.description << "\n";
+            return 0;
+        }
+        const std::vector<View> views = selectViews(lab, o);
+        if (o.out.empty() && o.outDir.empty()) o.outDir = "out/" + program;
+        configureShaderPaths(o);
+
+        const bool window = !o.headless && o.backend != Backend::Egl && o.backend != Backend::OSMesa &&
+                            (o.backend == Backend::Glfw || displayAvailable());
+        ContextOptions co;
+        co.backend = o.backend;
+        co.width = o.width;
+        co.height = o.height;
+        co.title = "GL Shading Sandbox - " + program;
+        co.visible = window;
+        auto startContext = Clock::now();
+        std::unique_ptr<Context> context = createContext(co);
+        const double contextMs = msSince(startContext);
+        const GLInfo info = queryGLInfo();
+        if (o.info) {
+            std::cout << "GL_VERSION   " << info.version << "\nGL_RENDERER  " << info.renderer
+                      << "\nGL_VENDOR    " << info.vendor << "\nGLSL         " << info.glsl
+                      << "\nback-end     " << context->description() << "\n";
+            return 0;
+        }
+        if (o.width > info.maxRenderbufferSize || o.height > info.maxRenderbufferSize)
+            throw UsageError("--size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+                             ": larger than this GL's maximum renderbuffer size " +
+                             std::to_string(info.maxRenderbufferSize));
+
+        App app(o, std::move(context), std::move(params));
+        const auto startSetup = Clock::now();
+        lab.setup(app);
+        glFinish();
+        const double setupMs = msSince(startSetup);
+        if (window) app.runWindow(lab, views);
+        else app.runHeadless(lab, views);
+        if (timingsWanted())
+            std::cerr << "timing context_ms " << contextMs << "\ntiming setup_ms " << setupMs
+                      << "\ntiming total_ms " << msSince(startRun) << "\n";
+        return 0;
+    } catch (const ShaderError& e) {
+        std::cerr << e.what() << "\n";  // already "path:line: message", as editors expect
+        return int(e.code());
+    } catch (const Error& e) {
+        std::cerr << program << ": " << e.what() << "\n";
+        return int(e.code());
+    } catch (const std::exception& e) {
+        std::cerr << program << ": error: " << e.what() << "\n";
+        return int(ExitCode::Failure);
+    }
+}
+
+}  // namespace sandbox

@@ -1,0 +1,98 @@
+#pragma once
+// What every lab program shares: the command line, the GL back-end, the window loop or the
+// headless frames, and writing the views. A lab is a subclass of Lab handed to runLab():
+//
+//   class HelloLab : public sandbox::Lab { ... };
+//   SANDBOX_LAB_MAIN(HelloLab)
+//
+// The lab draws "to the screen" with app.bindScreen(): the window's framebuffer, or headless
+// a framework-owned FBO of the same size, so the lab's code is the same in both modes.
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/options.h"
+#include "app/params.h"
+#include "camera/camera.h"
+#include "context/context.h"
+#include "image/image.h"
+#include "shader/program.h"
+
+namespace sandbox {
+
+class Framebuffer;
+
+struct View {
+    std::string name;
+    std::string description;
+};
+
+class App;
+
+class Lab {
+public:
+    virtual ~Lab() = default;
+    virtual std::string name() const = 0;     // "00_hello"
+    virtual std::string summary() const = 0;  // one line, for --help and ./sandbox list
+    virtual std::vector<View> views() const = 0;
+    // Declares the lab's --set parameters with their defaults.
+    virtual void declareParams(Params&) {}
+    // Once, with the context current: load shaders, build meshes and textures.
+    virtual void setup(App& app) = 0;
+    // One frame of `view`, drawn after app.bindScreen() (already bound when called).
+    virtual void render(App& app, const View& view) = 0;
+};
+
+class App {
+public:
+    App(const Options& options, std::unique_ptr<Context> context, Params params);
+    ~App();
+
+    // Loads a program (paths relative to the shader root) that reloads when its files change.
+    Program& loadProgram(const std::string& vertexPath, const std::string& fragmentPath);
+
+    void bindScreen() const;  // the window, or the headless screen FBO; sets the viewport
+    int width() const { return width_; }
+    int height() const { return height_; }
+    float aspect() const { return float(width_) / float(height_); }
+
+    OrbitCamera& camera() { return camera_; }
+    const Params& params() const { return params_; }
+    const Options& options() const { return options_; }
+    int frame() const { return frame_; }
+    Context& context() { return *context_; }
+
+    // What the screen shows now, bottom row first.
+    Image readScreen() const;
+
+    // Run by runLab(): every selected view headless, or the window loop.
+    void runHeadless(Lab& lab, const std::vector<View>& views);
+    void runWindow(Lab& lab, const std::vector<View>& views);
+
+private:
+    void renderFrame(Lab& lab, const View& view);
+    void reloadPrograms(bool force);
+    std::string outputPath(const View& view) const;
+
+    Options options_;
+    std::unique_ptr<Context> context_;
+    Params params_;
+    int width_, height_;
+    std::unique_ptr<Framebuffer> screen_;  // headless only
+    std::deque<Program> programs_;         // deque: references stay valid as it grows
+    OrbitCamera camera_;
+    int frame_ = 0;
+};
+
+// Parses the command line, creates the context and runs the lab. Returns the exit code;
+// every error is one line on stderr naming the argument or file.
+int runLab(Lab& lab, int argc, char** argv);
+
+}  // namespace sandbox
+
+#define SANDBOX_LAB_MAIN(LabClass)          \
+    int main(int argc, char** argv) {       \
+        LabClass lab;                       \
+        return sandbox::runLab(lab, argc, argv); \
+    }

@@ -1,0 +1,39 @@
+#pragma once
+// A MeshData uploaded to the GPU: one vertex array object with its buffers.
+#include <cstddef>
+
+#include "geometry/mesh.h"
+#include "gl/gl.h"
+
+namespace sandbox {
+
+// Owns a VAO, a vertex buffer and an index buffer; deletes them when destroyed, so it must
+// be created and destroyed while the GL context is current. Move-only: a GL object has one owner.
+class GpuMesh {
+public:
+    // Uploads positions, normals, uvs and tangents to the attribute locations kAttribPosition,
+    // kAttribNormal, kAttribUv and kAttribTangent (geometry/mesh.h). An empty array leaves its
+    // attribute disabled, so the shader reads the attribute's current value instead.
+    // Throws std::invalid_argument for an inconsistent mesh (see validateMesh).
+    explicit GpuMesh(const MeshData& mesh);
+    ~GpuMesh();
+
+    GpuMesh(GpuMesh&& other) noexcept;
+    GpuMesh& operator=(GpuMesh&& other) noexcept;
+    GpuMesh(const GpuMesh&) = delete;
+    GpuMesh& operator=(const GpuMesh&) = delete;
+
+    // Draws the triangles with whatever program is in use.
+    void draw() const;
+    size_t indexCount() const { return indexCount_; }
+
+private:
+    void release();
+
+    GLuint vertexArray_ = 0;
+    GLuint vertexBuffer_ = 0;
+    GLuint indexBuffer_ = 0;
+    size_t indexCount_ = 0;
+};
+
+}  // namespace sandbox

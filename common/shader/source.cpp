@@ -1,0 +1,272 @@
+#include "shader/source.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/paths.h"
+
+namespace sandbox {
+namespace {
+namespace fs = std::filesystem;
+
+// GLSL 3.30 and GLSL ES changed #line: the line after `#line L` is numbered L. Before 3.30
+// it was L + 1 (Mesa follows both rules, by the #version of the shader).
+constexpr int kFirstVersionWithNewLineRule = 330;
+// A shader without #version is GLSL 1.10.
+constexpr int kDefaultVersion = 110;
+// Included file k is numbered from k * kLinesPerFile + 1, so that the line alone tells the
+// file: Mesa 22 reports semantic errors (undeclared name, wrong type) with source string 0
+// whatever #line said; only syntax errors carry the right one.
+constexpr long kLinesPerFile = 100000;
+
+const std::regex kVersionLine(R"(^\s*#\s*version\s+(\d+)\s*(\w*).*$)");
+const std::regex kIncludeLine(R"re(^\s*#\s*include\s+"([^"]+)"\s*(//.*)?$)re");
+const std::regex kAnyIncludeLine(R"(^\s*#\s*include\b.*$)");
+
+std::string absoluteNormal(const fs::path& p) { return fs::absolute(p).lexically_normal().string(); }
+
+// The key that identifies a file whatever path reached it ("a/../b.glsl", symlinks).
+std::string identity(const std::string& path) {
+    std::error_code ec;
+    const fs::path canonical = fs::canonical(path, ec);
+    return ec ? absoluteNormal(path) : canonical.string();
+}
+
+std::optional<std::string> readFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return std::nullopt;
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// `dir` relative to `base` if dir lies inside base.
+std::optional<fs::path> relativeInside(const fs::path& dir, const fs::path& base) {
+    const fs::path rel = fs::path(absoluteNormal(dir)).lexically_relative(absoluteNormal(base));
+    if (rel.empty() || *rel.begin() == "..") return std::nullopt;
+    return rel;
+}
+
+// Where `#include "name"` in `includer` may live, best first. An includer inside the shader
+// search path (overlays, then shaderRoot()) has a logical folder there, e.g. "lab02": its
+// neighbours are looked up in that folder of every search directory, so an overlaid file
+// still finds the project's helpers and a project file finds an overlaid helper.
+std::vector<std::string> includeCandidates(const std::string& includer, const std::string& name) {
+    if (fs::path(name).is_absolute()) return {name};
+    const std::vector<std::string> searchPath = shaderSearchPath();
+    const fs::path includerDir = fs::path(includer).parent_path();
+
+    std::optional<fs::path> logicalDir;
+    for (const std::string& dir : searchPath)
+        if (!logicalDir) logicalDir = relativeInside(includerDir, dir);
+
+    std::vector<std::string> candidates;
+    auto add = [&](const fs::path& p) {
+        const std::string c = absoluteNormal(p);
+        if (std::find(candidates.begin(), candidates.end(), c) == candidates.end())
+            candidates.push_back(c);
+    };
+    if (logicalDir) {
+        for (const std::string& dir : searchPath) add(fs::path(dir) / *logicalDir / name);
+    } else {
+        add(includerDir / name);
+    }
+    for (const std::string& dir : searchPath) add(fs::path(dir) / name);
+    return candidates;
+}
+
+std::string folderList(const std::vector<std::string>& candidates) {
+    std::string list;
+    for (const std::string& c : candidates) {
+        if (!list.empty()) list += ", ";
+        list += displayPath(fs::path(c).parent_path().string());
+    }
+    return list;
+}
+
+class Preprocessor {
+public:
+    explicit Preprocessor(ShaderSource& out) : out_(out) {}
+
+    void run(const std::string& stagePath) {
+        out_.files.push_back(stagePath);
+        if (!fs::is_regular_file(stagePath))
+            throw ShaderError(displayPath(stagePath) + ": cannot open shader file");
+        pasteFile(0);
+    }
+
+private:
+    struct OpenFile {
+        std::string identity;
+        std::string path;
+    };
+
+    // Pastes out_.files[index] into out_.text, resolving its includes.
+    void pasteFile(size_t index) {
+        const std::string path = out_.files[index];
+        const std::optional<std::string> text = readFile(path);
+        if (!text) throw ShaderError(displayPath(path) + ": cannot open shader file");
+        open_.push_back({identity(path), path});
+        pasted_.insert(open_.back().identity);
+
+        std::istringstream lines(*text);
+        std::string line;
+        for (int lineNo = 1; std::getline(lines, line); ++lineNo) {
+            if (!line.empty() && line.back() == '\r') line.pop_back();  // CRLF files
+            std::smatch match;
+            if (std::regex_match(line, match, kVersionLine)) {
+                acceptVersion(index, lineNo, match);
+                emit(line);
+            } else if (std::regex_match(line, match, kIncludeLine)) {
+                include(index, lineNo, match[1]);
+            } else if (std::regex_match(line, kAnyIncludeLine)) {
+                throw errorAt(path, lineNo, "malformed #include: write #include \"file.glsl\"");
+            } else {
+                emit(line);
+            }
+        }
+        open_.pop_back();
+    }
+
+    void acceptVersion(size_t index, int lineNo, const std::smatch& match) {
+        const std::string& path = out_.files[index];
+        if (index != 0)
+            throw errorAt(path, lineNo, "#version belongs in the stage file (" +
+                                            displayPath(out_.files[0]) +
+                                            ") only; remove it from this included file");
+        if (sawInclude_) throw errorAt(path, lineNo, "#version must come before any #include");
+        const int version = std::stoi(match[1]);
+        nextLineIsL_ = version >= kFirstVersionWithNewLineRule || match[2] == "es";
+    }
+
+    void include(size_t includerIndex, int lineNo, const std::string& name) {
+        sawInclude_ = true;
+        const std::string includer = out_.files[includerIndex];
+        const std::vector<std::string> candidates = includeCandidates(includer, name);
+        const auto found = std::find_if(candidates.begin(), candidates.end(),
+                                        [](const std::string& c) { return fs::is_regular_file(c); });
+        if (found == candidates.end()) {
+            // Watched by hot reload: creating the file retries the build.
+            out_.files.insert(out_.files.end(), candidates.begin(), candidates.end());
+            throw errorAt(includer, lineNo,
+                          "cannot include \"" + name + "\": no such file in " + folderList(candidates));
+        }
+        const std::string key = identity(*found);
+        const auto cycleStart = std::find_if(open_.begin(), open_.end(),
+                                             [&](const OpenFile& f) { return f.identity == key; });
+        if (cycleStart != open_.end()) {
+            std::string chain;
+            for (auto f = cycleStart; f != open_.end(); ++f) chain += displayPath(f->path) + " -> ";
+            throw errorAt(includer, lineNo,
+                          "cannot include \"" + name + "\": include cycle " + chain + displayPath(*found));
+        }
+        if (pasted_.count(key)) {
+            emit("// #include \"" + name + "\" skipped: already included");  // keeps the line count
+            return;
+        }
+        const size_t index = out_.files.size();
+        out_.files.push_back(*found);
+        emitLineDirective(1, index);
+        pasteFile(index);
+        emitLineDirective(lineNo + 1, includerIndex);
+    }
+
+    // Makes the driver number the next line `nextLine` of file `index`.
+    void emitLineDirective(int nextLine, size_t index) {
+        const long encoded = static_cast<long>(index) * kLinesPerFile + nextLine;
+        const long argument = nextLineIsL_ ? encoded : encoded - 1;
+        emit("#line " + std::to_string(argument) + " " + std::to_string(index));
+    }
+
+    void emit(const std::string& line) {
+        out_.text += line;
+        out_.text += '\n';
+    }
+
+    static ShaderError errorAt(const std::string& path, int lineNo, const std::string& message) {
+        return ShaderError(displayPath(path) + ":" + std::to_string(lineNo) + ": " + message);
+    }
+
+    ShaderSource& out_;
+    std::vector<OpenFile> open_;    // the include chain being pasted, for cycle detection
+    std::set<std::string> pasted_;  // identities of files already pasted (once-only)
+    bool sawInclude_ = false;
+    bool nextLineIsL_ = kDefaultVersion >= kFirstVersionWithNewLineRule;
+};
+
+// Driver log formats: which capture holds the file index, the line and the message.
+struct LogFormat {
+    std::regex pattern;
+    int file, line, message;
+    int severity;  // 0: the message already starts with "error:"/"warning:"
+};
+
+const std::vector<LogFormat>& logFormats() {
+    static const std::vector<LogFormat> formats = {
+        {std::regex(R"(^(\d{1,9}):(\d{1,9})\(\d+\): (.*)$)"), 1, 2, 3, 0},         // Mesa
+        {std::regex(R"(^(\d{1,9})\((\d{1,9})\) : (.*)$)"), 1, 2, 3, 0},            // NVIDIA
+        {std::regex(R"(^(ERROR|WARNING): (\d{1,9}):(\d{1,9}): ?(.*)$)"), 2, 3, 4, 1},  // AMD, Intel
+    };
+    return formats;
+}
+
+std::string lowercase(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+    return s;
+}
+
+std::optional<std::string> mapLine(const std::string& line, const std::vector<std::string>& files) {
+    for (const LogFormat& format : logFormats()) {
+        std::smatch m;
+        if (!std::regex_match(line, m, format.pattern)) continue;
+        size_t index = std::stoul(m[format.file]);
+        long lineNo = std::stol(m[format.line]);
+        if (lineNo > kLinesPerFile) {  // the file is in the line number, see kLinesPerFile
+            index = static_cast<size_t>(lineNo / kLinesPerFile);
+            lineNo %= kLinesPerFile;
+        }
+        if (index >= files.size()) return std::nullopt;
+        std::string message = m[format.message];
+        if (format.severity) message = lowercase(m[format.severity]) + ": " + message;
+        return displayPath(files[index]) + ":" + std::to_string(lineNo) + ": " + message;
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
+void preprocessInto(const std::string& path, ShaderSource& out) {
+    Preprocessor(out).run(absoluteNormal(resolveShaderPath(path)));
+}
+
+ShaderSource preprocess(const std::string& path) {
+    ShaderSource source;
+    preprocessInto(path, source);
+    return source;
+}
+
+std::string mapLog(const std::string& driverLog, const std::vector<std::string>& files) {
+    std::istringstream lines(driverLog);
+    std::string line, mapped;
+    while (std::getline(lines, line)) {
+        line.erase(std::remove(line.begin(), line.end(), '\0'), line.end());
+        while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();
+        if (line.empty()) continue;
+        if (!mapped.empty()) mapped += '\n';
+        mapped += mapLine(line, files).value_or(line);
+    }
+    return mapped;
+}
+
+std::string displayPath(const std::string& path) {
+    const std::optional<fs::path> rel = relativeInside(path, sourceRoot());
+    return rel ? rel->string() : path;
+}
+
+}  // namespace sandbox

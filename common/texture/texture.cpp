@@ -1,0 +1,216 @@
+#include "texture/texture.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <glm/gtc/constants.hpp>
+
+#include "core/error.h"
+
+namespace sandbox {
+namespace {
+
+constexpr float kMaxChannelValue = 255.0f;
+
+// Face names in GL order, for messages.
+constexpr std::array<const char*, CubeMap::kFaces> kFaceNames = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
+
+// GL's cube-map table (GL 3.3 core spec, table 3.21), read as directions:
+// direction = axis + sc * sDirection + tc * tDirection, with sc, tc in -1..1.
+struct FaceFrame {
+    glm::vec3 axis, sDirection, tDirection;
+};
+constexpr std::array<FaceFrame, CubeMap::kFaces> kFaceFrames = {{
+    {{+1, 0, 0}, {0, 0, -1}, {0, -1, 0}},  // +X: sc = -rz, tc = -ry
+    {{-1, 0, 0}, {0, 0, +1}, {0, -1, 0}},  // -X: sc = +rz, tc = -ry
+    {{0, +1, 0}, {+1, 0, 0}, {0, 0, +1}},  // +Y: sc = +rx, tc = +rz
+    {{0, -1, 0}, {+1, 0, 0}, {0, 0, -1}},  // -Y: sc = +rx, tc = -rz
+    {{0, 0, +1}, {+1, 0, 0}, {0, -1, 0}},  // +Z: sc = +rx, tc = -ry
+    {{0, 0, -1}, {-1, 0, 0}, {0, -1, 0}},  // -Z: sc = -rx, tc = -ry
+}};
+
+GLint glWrap(TextureWrap wrap) {
+    switch (wrap) {
+        case TextureWrap::Repeat: return GL_REPEAT;
+        case TextureWrap::MirroredRepeat: return GL_MIRRORED_REPEAT;
+        case TextureWrap::ClampToEdge: return GL_CLAMP_TO_EDGE;
+    }
+    return GL_REPEAT;
+}
+
+GLint glMinFilter(TextureFilter filter) {
+    switch (filter) {
+        case TextureFilter::Nearest: return GL_NEAREST;
+        case TextureFilter::Linear: return GL_LINEAR;
+        case TextureFilter::LinearMipmap: return GL_LINEAR_MIPMAP_LINEAR;
+    }
+    return GL_LINEAR;
+}
+
+GLint glMagFilter(TextureFilter filter) {
+    return filter == TextureFilter::Nearest ? GL_NEAREST : GL_LINEAR;
+}
+
+// Sets filtering on the texture bound to `target`, generating mipmaps if the filter
+// samples them (call after all levels-0 images are uploaded).
+void applyFilter(GLenum target, TextureFilter filter) {
+    glTexParameteri(target, GL_TEXTURE_MIN_FILTER, glMinFilter(filter));
+    glTexParameteri(target, GL_TEXTURE_MAG_FILTER, glMagFilter(filter));
+    if (filter == TextureFilter::LinearMipmap) glGenerateMipmap(target);
+}
+
+// Uploads level 0 of an RGBA8 image to a 2D target (GL_TEXTURE_2D or one cube face).
+// RGBA8 rows are a multiple of 4 bytes, so the default GL_UNPACK_ALIGNMENT of 4 is safe.
+void uploadRgba8(GLenum target, const Image& image) {
+    glTexImage2D(target, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 image.pixels.data());
+}
+
+void bindToUnit(GLenum target, GLuint id, int unit) {
+    glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+    glBindTexture(target, id);
+}
+
+std::string sizeText(const Image& image) {
+    return std::to_string(image.width) + "x" + std::to_string(image.height);
+}
+
+std::uint8_t toChannel(float unit) {
+    return static_cast<std::uint8_t>(std::lround(std::clamp(unit, 0.0f, 1.0f) * kMaxChannelValue));
+}
+
+}  // namespace
+
+TextureName makeTextureName() {
+    GLuint id = 0;
+    glGenTextures(1, &id);
+    return TextureName(id);
+}
+
+// ---- Texture2D ----
+
+Texture2D::Texture2D(const Image& image, const TextureOptions& options)
+    : width_(image.width), height_(image.height) {
+    if (image.empty()) throw Error(ExitCode::Failure, "cannot make a texture from an empty image");
+    name_ = makeTextureName();
+    glBindTexture(GL_TEXTURE_2D, name_.get());
+    uploadRgba8(GL_TEXTURE_2D, image);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(options.wrap));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(options.wrap));
+    applyFilter(GL_TEXTURE_2D, options.filter);
+}
+
+Texture2D Texture2D::fromFile(const std::string& path, const TextureOptions& options) {
+    return Texture2D(readPng(path), options);  // readPng throws FileError naming the file
+}
+
+void Texture2D::bind(int unit) const { bindToUnit(GL_TEXTURE_2D, name_.get(), unit); }
+
+// ---- CubeMap ----
+
+CubeMap::CubeMap(const std::array<Image, kFaces>& faces, TextureFilter filter)
+    : faceSize_(faces[0].width) {
+    for (int i = 0; i < kFaces; ++i) {
+        const Image& face = faces[i];
+        if (face.empty() || face.width != face.height || face.width != faceSize_)
+            throw Error(ExitCode::Failure, std::string("cube map face ") + kFaceNames[i] + " is " +
+                                               sizeText(face) + ": faces must be square and the "
+                                               "size of face +X (" + sizeText(faces[0]) + ")");
+    }
+    name_ = makeTextureName();
+    glBindTexture(GL_TEXTURE_CUBE_MAP, name_.get());
+    for (int i = 0; i < kFaces; ++i) {
+        // GL wants the row at t = 0 first, which is the face's top row (see texture.h).
+        uploadRgba8(GL_TEXTURE_CUBE_MAP_POSITIVE_X + static_cast<GLenum>(i),
+                    flippedVertically(faces[i]));
+    }
+    // Clamping keeps samples near a face edge from wrapping to the opposite edge.
+    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+        glTexParameteri(GL_TEXTURE_CUBE_MAP, wrap, GL_CLAMP_TO_EDGE);
+    applyFilter(GL_TEXTURE_CUBE_MAP, filter);
+}
+
+CubeMap CubeMap::fromFiles(const std::array<std::string, kFaces>& paths, TextureFilter filter) {
+    std::array<Image, kFaces> faces;
+    for (int i = 0; i < kFaces; ++i) {
+        faces[i] = readPng(paths[i]);
+        const bool square = faces[i].width == faces[i].height;
+        if (!square || faces[i].width != faces[0].width)
+            throw FileError("cube map face " + std::string(kFaceNames[i]) + " '" + paths[i] +
+                            "' is " + sizeText(faces[i]) + ": faces must be square and the size "
+                            "of '" + paths[0] + "' (" + sizeText(faces[0]) + ")");
+    }
+    return CubeMap(faces, filter);
+}
+
+CubeMap CubeMap::fromEquirectangular(const Image& latLong, int faceSize, TextureFilter filter) {
+    return CubeMap(equirectangularToCubeFaces(latLong, faceSize), filter);
+}
+
+void CubeMap::bind(int unit) const { bindToUnit(GL_TEXTURE_CUBE_MAP, name_.get(), unit); }
+
+// ---- CPU conventions ----
+
+glm::vec3 cubeFaceDirection(int face, float s, float t) {
+    if (face < 0 || face >= CubeMap::kFaces)
+        throw std::out_of_range("cube face index " + std::to_string(face) + " is not 0..5");
+    const FaceFrame& frame = kFaceFrames[face];
+    return frame.axis + (2.0f * s - 1.0f) * frame.sDirection + (2.0f * t - 1.0f) * frame.tDirection;
+}
+
+glm::vec3 latLongDirection(glm::vec2 uv) {
+    const float azimuth = (uv.x - 0.5f) * glm::two_pi<float>();  // 0 at -Z, +pi/2 at +X
+    const float elevation = (uv.y - 0.5f) * glm::pi<float>();    // 0 at the horizon
+    return {std::cos(elevation) * std::sin(azimuth), std::sin(elevation),
+            -std::cos(elevation) * std::cos(azimuth)};
+}
+
+glm::vec2 directionToLatLong(glm::vec3 direction) {
+    const glm::vec3 d = glm::normalize(direction);
+    const float azimuth = std::atan2(d.x, -d.z);
+    const float elevation = std::asin(std::clamp(d.y, -1.0f, 1.0f));
+    return {azimuth / glm::two_pi<float>() + 0.5f, elevation / glm::pi<float>() + 0.5f};
+}
+
+glm::vec4 sampleLatLong(const Image& latLong, glm::vec3 direction) {
+    const glm::vec2 uv = directionToLatLong(direction);
+    // Texel centres sit at (i + 0.5) / size: shift by half a texel before splitting.
+    const float px = uv.x * latLong.width - 0.5f;
+    const float py = uv.y * latLong.height - 0.5f;
+    const int x0 = static_cast<int>(std::floor(px));
+    const int y0 = static_cast<int>(std::floor(py));
+    const float fx = px - x0, fy = py - y0;
+
+    auto texel = [&](int x, int y) {
+        x = ((x % latLong.width) + latLong.width) % latLong.width;  // azimuth wraps around
+        y = std::clamp(y, 0, latLong.height - 1);                   // the poles do not
+        return glm::vec4(latLong.at(x, y)) / kMaxChannelValue;
+    };
+    const glm::vec4 bottom = glm::mix(texel(x0, y0), texel(x0 + 1, y0), fx);
+    const glm::vec4 top = glm::mix(texel(x0, y0 + 1), texel(x0 + 1, y0 + 1), fx);
+    return glm::mix(bottom, top, fy);
+}
+
+std::array<Image, CubeMap::kFaces> equirectangularToCubeFaces(const Image& latLong, int faceSize) {
+    if (latLong.empty() || faceSize <= 0)
+        throw Error(ExitCode::Failure, "equirectangularToCubeFaces needs a non-empty map and a "
+                                       "positive face size (got " + sizeText(latLong) + ", " +
+                                       std::to_string(faceSize) + ")");
+    std::array<Image, CubeMap::kFaces> faces;
+    for (int face = 0; face < CubeMap::kFaces; ++face) {
+        faces[face] = Image(faceSize, faceSize);
+        for (int y = 0; y < faceSize; ++y) {
+            for (int x = 0; x < faceSize; ++x) {
+                const float s = (x + 0.5f) / faceSize;
+                const float t = 1.0f - (y + 0.5f) / faceSize;  // the face's top row is t = 0
+                const glm::vec4 c = sampleLatLong(latLong, cubeFaceDirection(face, s, t));
+                faces[face].set(x, y, {toChannel(c.r), toChannel(c.g), toChannel(c.b), toChannel(c.a)});
+            }
+        }
+    }
+    return faces;
+}
+
+}  // namespace sandbox

@@ -1,0 +1,148 @@
+#pragma once
+// Textures: 2D images and cube maps on the GPU, plus the CPU conversion of a lat-long
+// (equirectangular) panorama into cube faces.
+//
+// Conventions
+//   2D textures: Image row 0 (its bottom row) is uploaded first, so texture coordinate
+//     (0, 0) is the bottom-left of the picture and (1, 1) its top-right.
+//   World directions: right-handed, +Y up; the default camera looks down -Z.
+//   Cube faces: GL order +X, -X, +Y, -Y, +Z, -Z (index = GL_TEXTURE_CUBE_MAP_POSITIVE_X + i).
+//     Each face Image is laid out as cube-map files usually are: written with writePng,
+//     its columns run along GL's face coordinate s (left to right) and its rows along t
+//     (top to bottom). In Image coordinates: pixel (x, y) of an NxN face has
+//       s = (x + 0.5) / N,   t = 1 - (y + 0.5) / N,
+//     and looks in the direction  axis + (2s-1) * sDirection + (2t-1) * tDirection
+//     from GL's cube-map table (cubeFaceDirection below):
+//       face  axis   sDirection  tDirection
+//       +X    +X     -Z          -Y
+//       -X    -X     +Z          -Y
+//       +Y    +Y     +X          +Z
+//       -Y    -Y     +X          -Z
+//       +Z    +Z     +X          -Y
+//       -Z    -Z     -X          -Y
+//     The table is left-handed: seen from inside in our right-handed world, a side face
+//     appears mirrored left-right and a top/bottom face mirrored top-bottom. That is
+//     GL's convention, not a bug (see makeLabelledCubeFaces).
+//   Lat-long maps: W x H Image, u = (x + 0.5) / W, v = (y + 0.5) / H.
+//     v = 0 is straight down (-Y), v = 0.5 the horizon, v = 1 straight up (+Y).
+//     u = 0.5 is -Z (straight ahead), 0.75 is +X (to the right), 0.25 is -X, 0 and 1 are
+//     +Z (behind): the panorama, seen from inside, reads left to right as you turn right.
+#include <array>
+#include <string>
+#include <utility>
+
+#include <glm/glm.hpp>
+
+#include "gl/gl.h"
+#include "image/image.h"
+
+namespace sandbox {
+
+// Owns one GL object name and deletes it exactly once. Move-only, so copying a texture
+// or framebuffer object can never delete the GL object twice.
+template <void (*Delete)(GLuint)>
+class UniqueGLName {
+public:
+    UniqueGLName() = default;
+    explicit UniqueGLName(GLuint id) : id_(id) {}
+    ~UniqueGLName() { reset(); }
+    UniqueGLName(UniqueGLName&& other) noexcept : id_(std::exchange(other.id_, 0)) {}
+    UniqueGLName& operator=(UniqueGLName&& other) noexcept {
+        if (this != &other) {
+            reset();
+            id_ = std::exchange(other.id_, 0);
+        }
+        return *this;
+    }
+    UniqueGLName(const UniqueGLName&) = delete;
+    UniqueGLName& operator=(const UniqueGLName&) = delete;
+
+    GLuint get() const { return id_; }
+    void reset() {
+        if (id_ != 0) Delete(id_);
+        id_ = 0;
+    }
+
+private:
+    GLuint id_ = 0;
+};
+
+inline void deleteTextureName(GLuint id) { glDeleteTextures(1, &id); }
+using TextureName = UniqueGLName<deleteTextureName>;
+// glGenTextures wrapped so the new name is owned from the first moment.
+TextureName makeTextureName();
+
+enum class TextureWrap { Repeat, MirroredRepeat, ClampToEdge };
+enum class TextureFilter {
+    Nearest,        // blocky: shows single texels
+    Linear,         // bilinear, no mipmaps: shimmers when minified
+    LinearMipmap,   // trilinear: mipmaps are generated
+};
+
+struct TextureOptions {
+    TextureWrap wrap = TextureWrap::Repeat;  // cube maps always clamp to edge
+    TextureFilter filter = TextureFilter::LinearMipmap;
+};
+
+// An RGBA8 2D texture.
+class Texture2D {
+public:
+    Texture2D() = default;  // no texture (id 0)
+    // Uploads the image (row 0 = t = 0, see the conventions above). Leaves the new texture
+    // bound to GL_TEXTURE_2D on the active texture unit.
+    explicit Texture2D(const Image& image, const TextureOptions& options = {});
+    // Any file stb_image reads; throws FileError naming the file if it is missing or corrupt.
+    static Texture2D fromFile(const std::string& path, const TextureOptions& options = {});
+
+    void bind(int unit) const;  // glActiveTexture(GL_TEXTURE0 + unit) + glBindTexture
+    GLuint id() const { return name_.get(); }
+    int width() const { return width_; }
+    int height() const { return height_; }
+
+private:
+    TextureName name_;
+    int width_ = 0;
+    int height_ = 0;
+};
+
+// An RGBA8 cube map: six square faces of one size, in the face convention above.
+class CubeMap {
+public:
+    static constexpr int kFaces = 6;
+
+    CubeMap() = default;
+    // Faces in GL order +X, -X, +Y, -Y, +Z, -Z. Throws sandbox::Error unless all six are
+    // square and the same size. Leaves the cube map bound on the active texture unit.
+    explicit CubeMap(const std::array<Image, kFaces>& faces,
+                     TextureFilter filter = TextureFilter::LinearMipmap);
+    // Six image files in GL order; throws FileError naming a file that is missing,
+    // corrupt, not square or not the size of the first.
+    static CubeMap fromFiles(const std::array<std::string, kFaces>& paths,
+                             TextureFilter filter = TextureFilter::LinearMipmap);
+    // A lat-long panorama resampled on the CPU (equirectangularToCubeFaces).
+    static CubeMap fromEquirectangular(const Image& latLong, int faceSize,
+                                       TextureFilter filter = TextureFilter::LinearMipmap);
+
+    void bind(int unit) const;
+    GLuint id() const { return name_.get(); }
+    int faceSize() const { return faceSize_; }
+
+private:
+    TextureName name_;
+    int faceSize_ = 0;
+};
+
+// ---- CPU side of the conventions above (no GL needed) ----
+
+// World direction (not normalised) through face coordinates (s, t) in 0..1 of face 0..5.
+glm::vec3 cubeFaceDirection(int face, float s, float t);
+// Unit direction of lat-long coordinates (u, v) in 0..1, and back.
+glm::vec3 latLongDirection(glm::vec2 uv);
+glm::vec2 directionToLatLong(glm::vec3 direction);
+// Bilinear sample of a lat-long map in a direction (wraps in u, clamps in v).
+glm::vec4 sampleLatLong(const Image& latLong, glm::vec3 direction);
+// Resamples a lat-long panorama into six faceSize x faceSize faces, GL order. Each face
+// pixel takes the bilinear sample in the direction through its centre.
+std::array<Image, CubeMap::kFaces> equirectangularToCubeFaces(const Image& latLong, int faceSize);
+
+}  // namespace sandbox

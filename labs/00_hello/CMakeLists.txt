@@ -1,0 +1,1 @@
+sandbox_add_lab(00_hello main.cpp)
