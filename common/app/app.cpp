@@ -45,12 +45,24 @@ std::string joinViewNames(const std::vector<View>& views) {
     return names;
 }
 
-std::vector<View> selectViews(const Lab& lab, const Options& o) {
+View findView(const Lab& lab, const std::string& name) {
     const std::vector<View> all = lab.views();
-    if (o.view.empty()) return o.out.empty() ? all : std::vector<View>{all.front()};
     for (const View& v : all)
-        if (v.name == o.view) return {v};
-    throw UsageError("--view " + o.view + ": unknown view (this lab has: " + joinViewNames(all) + ")");
+        if (v.name == name) return v;
+    throw UsageError("--view " + name + ": unknown view (this lab has: " + joinViewNames(all) + ")");
+}
+
+std::vector<View> selectViews(const Lab& lab, const Options& o) {
+    if (!o.view.empty()) return {findView(lab, o.view)};
+    const std::vector<View> all = lab.views();
+    return o.out.empty() ? all : std::vector<View>{all.front()};
+}
+
+Params labParams(Lab& lab, const std::vector<std::string>& sets) {
+    Params params;
+    lab.declareParams(params);
+    for (const std::string& s : sets) params.set(s);
+    return params;
 }
 
 void configureShaderPaths(const Options& o) {
@@ -65,10 +77,15 @@ void configureShaderPaths(const Options& o) {
 
 }  // namespace
 
-App::App(const Options& options, std::unique_ptr<Context> context, Params params)
-    : options_(options), context_(std::move(context)), params_(std::move(params)) {
-    context_->framebufferSize(width_, height_);
-    if (context_->headless()) screen_ = std::make_unique<Framebuffer>(width_, height_);
+App::App(const Options& options, Context& context, Params params)
+    : options_(options), context_(context), params_(std::move(params)) {
+    if (!context_.headless() && !options_.headless) {
+        context_.framebufferSize(width_, height_);
+        return;
+    }
+    width_ = options_.width;
+    height_ = options_.height;
+    screen_ = std::make_unique<Framebuffer>(width_, height_);
 }
 
 App::~App() = default;
@@ -126,7 +143,7 @@ void App::runWindow(Lab& lab, const std::vector<View>& views) {
     bool screenshot = false;
     WindowCallbacks callbacks;
     callbacks.onKey = [&](int key) {
-        if (key == GLFW_KEY_ESCAPE) context_->requestClose();
+        if (key == GLFW_KEY_ESCAPE) context_.requestClose();
         else if (key == GLFW_KEY_R) reloadPrograms(true);
         else if (key == GLFW_KEY_S) screenshot = true;
         else if (key >= kFirstViewKey && key < kFirstViewKey + kMaxViewKeys) {
@@ -145,10 +162,10 @@ void App::runWindow(Lab& lab, const std::vector<View>& views) {
         width_ = std::max(w, 1);
         height_ = std::max(h, 1);
     };
-    context_->setCallbacks(callbacks);
+    context_.setCallbacks(callbacks);
     std::cout << "view " << views[current].name << ": " << views[current].description << "\n";
-    while (!context_->shouldClose()) {
-        context_->pollEvents();
+    while (!context_.shouldClose()) {
+        context_.pollEvents();
         reloadPrograms(false);
         renderFrame(lab, views[current]);
         // --frames N closes the window after N frames and saves the last one, as headless does.
@@ -159,9 +176,27 @@ void App::runWindow(Lab& lab, const std::vector<View>& views) {
             std::cout << "saved " << path << "\n";
             screenshot = false;
         }
-        context_->swapBuffers();
+        context_.swapBuffers();
         if (lastFrame) break;
     }
+}
+
+std::vector<Image> renderLabViews(Lab& lab, Context& context, const std::vector<std::string>& views,
+                                  const RenderSettings& settings) {
+    Options o;
+    o.headless = true;
+    o.width = settings.width;
+    o.height = settings.height;
+    std::vector<View> selected;
+    for (const std::string& name : views) selected.push_back(findView(lab, name));
+    App app(o, context, labParams(lab, settings.sets));
+    lab.setup(app);
+    std::vector<Image> images;
+    for (const View& view : selected) {
+        for (int f = 0; f < std::max(settings.frames, 1); ++f) app.renderFrame(lab, view);
+        images.push_back(app.readScreen());
+    }
+    return images;
 }
 
 int runLab(Lab& lab, int argc, char** argv) {
@@ -169,15 +204,15 @@ int runLab(Lab& lab, int argc, char** argv) {
     try {
         const auto startRun = Clock::now();
         Options o = parseOptions(argc, argv);
-        Params params;
-        lab.declareParams(params);
         if (o.help) {
+            Params params;
+            lab.declareParams(params);
             std::cout << program << ": " << lab.summary() << "\n" << usage(argv[0]) << "Views:\n";
             for (const View& v : lab.views()) std::cout << "  " << v.name << "  " << v.description << "\n";
             std::cout << "Parameters (--set):\n" << (params.empty() ? "  none\n" : params.describe());
             return 0;
         }
-        for (const std::string& s : o.sets) params.set(s);
+        Params params = labParams(lab, o.sets);
         if (o.listViews) {
             for (const View& v : lab.views()) std::cout << v.name << "  " << v.description << "\n";
             return 0;
@@ -209,7 +244,7 @@ int runLab(Lab& lab, int argc, char** argv) {
                              ": larger than this GL's maximum renderbuffer size " +
                              std::to_string(info.maxRenderbufferSize));
 
-        App app(o, std::move(context), std::move(params));
+        App app(o, *context, std::move(params));
         const auto startSetup = Clock::now();
         lab.setup(app);
         glFinish();

@@ -1,9 +1,7 @@
 #pragma once
 // What every lab program shares: the command line, the GL back-end, the window loop or the
-// headless frames, and writing the views. A lab is a subclass of Lab handed to runLab():
-//
-//   class HelloLab : public sandbox::Lab { ... };
-//   SANDBOX_LAB_MAIN(HelloLab)
+// headless frames, and writing the views. A lab is a subclass of Lab, registered with
+// SANDBOX_LAB (app/lab_registry.h); labs/lab_main.cpp hands it to runLab().
 //
 // The lab draws "to the screen" with app.bindScreen(): the window's framebuffer, or headless
 // a framework-owned FBO of the same size, so the lab's code is the same in both modes.
@@ -38,7 +36,8 @@ public:
     virtual std::vector<View> views() const = 0;
     // Declares the lab's --set parameters with their defaults.
     virtual void declareParams(Params&) {}
-    // Once, with the context current: load shaders, build meshes and textures.
+    // With the context current: load shaders, build meshes and textures. Called once per
+    // App; the grader may call it again with a new App, so replace what an earlier call made.
     virtual void setup(App& app) = 0;
     // One frame of `view`, drawn after app.bindScreen() (already bound when called).
     virtual void render(App& app, const View& view) = 0;
@@ -46,7 +45,9 @@ public:
 
 class App {
 public:
-    App(const Options& options, std::unique_ptr<Context> context, Params params);
+    // Draws into the window when the context has one and options.headless is off; otherwise
+    // into a screen FBO of options.width x options.height.
+    App(const Options& options, Context& context, Params params);
     ~App();
 
     // Loads a program (paths relative to the shader root) that reloads when its files change.
@@ -61,7 +62,7 @@ public:
     const Params& params() const { return params_; }
     const Options& options() const { return options_; }
     int frame() const { return frame_; }
-    Context& context() { return *context_; }
+    Context& context() { return context_; }
 
     // What the screen shows now, bottom row first.
     Image readScreen() const;
@@ -70,13 +71,15 @@ public:
     void runHeadless(Lab& lab, const std::vector<View>& views);
     void runWindow(Lab& lab, const std::vector<View>& views);
 
-private:
+    // Binds the screen and draws one frame of `view`.
     void renderFrame(Lab& lab, const View& view);
+
+private:
     void reloadPrograms(bool force);
     std::string outputPath(const View& view) const;
 
     Options options_;
-    std::unique_ptr<Context> context_;
+    Context& context_;
     Params params_;
     int width_, height_;
     std::unique_ptr<Framebuffer> screen_;  // headless only
@@ -85,14 +88,20 @@ private:
     int frame_ = 0;
 };
 
+// Renders views of a lab headlessly with the current context and returns them (bottom row
+// first), in the order asked: for tests, the grader and the figures. `sets` are --set
+// assignments. Throws like runLab would (UsageError for an unknown view or parameter,
+// ShaderError for shaders).
+struct RenderSettings {
+    int width = Options::kDefaultSize, height = Options::kDefaultSize;
+    std::vector<std::string> sets;
+    int frames = 1;
+};
+std::vector<Image> renderLabViews(Lab& lab, Context& context, const std::vector<std::string>& views,
+                                  const RenderSettings& settings = {});
+
 // Parses the command line, creates the context and runs the lab. Returns the exit code;
 // every error is one line on stderr naming the argument or file.
 int runLab(Lab& lab, int argc, char** argv);
 
 }  // namespace sandbox
-
-#define SANDBOX_LAB_MAIN(LabClass)          \
-    int main(int argc, char** argv) {       \
-        LabClass lab;                       \
-        return sandbox::runLab(lab, argc, argv); \
-    }

@@ -1,5 +1,6 @@
 #include "core/paths.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,10 @@ namespace {
 std::string& shaderRootOverride() {
     static std::string dir;
     return dir;
+}
+std::map<std::string, std::string>& overrides() {
+    static std::map<std::string, std::string> files;
+    return files;
 }
 std::vector<std::string>& overlays() {
     static std::vector<std::string> dirs;
@@ -39,8 +44,28 @@ std::vector<std::string> shaderSearchPath() {
     return path;
 }
 
+void setShaderOverrides(const std::map<std::string, std::string>& files) { overrides() = files; }
+
+std::optional<std::string> shaderOverride(const std::string& relative) {
+    const std::string key = std::filesystem::path(relative).lexically_normal().generic_string();
+    auto it = overrides().find(key);
+    if (it == overrides().end()) return std::nullopt;
+    return it->second;
+}
+
+std::vector<std::string> studentFiles() {
+    const std::filesystem::path solutions = sourceRoot() + "/shaders/solutions";
+    std::vector<std::string> files;
+    if (!isDirectory(solutions.string())) return files;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(solutions))
+        if (entry.is_regular_file()) files.push_back(entry.path().lexically_relative(solutions).generic_string());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
 std::string resolveShaderPath(const std::string& relative) {
     if (std::filesystem::path(relative).is_absolute()) return relative;
+    if (auto file = shaderOverride(relative)) return *file;
     for (const std::string& dir : shaderSearchPath()) {
         const std::string candidate = dir + "/" + relative;
         if (fileExists(candidate)) return candidate;

@@ -1,6 +1,8 @@
 #pragma once
 // Resource paths never depend on the working directory: the source root is compiled in,
 // SANDBOX_ROOT in the environment overrides it, and --shaders DIR overrides the shader root.
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,13 @@ void setShaderRoot(const std::string& dir);
 // so the student's files are swapped while every other file comes from the project.
 void setShaderOverlays(const std::vector<std::string>& dirs);
 std::vector<std::string> shaderSearchPath();  // overlays, then shaderRoot()
+// Single files swapped by their root-relative name ("01_diffuse/diffuse.glsl" -> a path),
+// looked up before the search path, for stage files and #include alike. The grader uses it
+// to take one lab's student files from a submission and every other lab's from the solutions.
+void setShaderOverrides(const std::map<std::string, std::string>& files);
+std::optional<std::string> shaderOverride(const std::string& relative);
+// The root-relative names of the student files: exactly the files in shaders/solutions/.
+std::vector<std::string> studentFiles();
 // The first existing <dir>/<relative> along shaderSearchPath(); if none exists,
 // <shaderRoot()>/<relative>, so that the error names the expected place.
 std::string resolveShaderPath(const std::string& relative);

@@ -72,6 +72,10 @@ std::vector<std::string> includeCandidates(const std::string& includer, const st
         if (std::find(candidates.begin(), candidates.end(), c) == candidates.end())
             candidates.push_back(c);
     };
+    // A single-file override (the grader's) wins over every folder.
+    if (logicalDir)
+        if (auto file = shaderOverride((*logicalDir / name).generic_string())) add(*file);
+    if (auto file = shaderOverride(name)) add(*file);
     if (logicalDir) {
         for (const std::string& dir : searchPath) add(fs::path(dir) / *logicalDir / name);
     } else {

@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "app/app.h"
+#include "app/lab_registry.h"
 #include "geometry/gpu_mesh.h"
 #include "geometry/mesh.h"
 #include "gl/gl.h"
@@ -72,4 +73,4 @@ private:
 
 }  // namespace
 
-SANDBOX_LAB_MAIN(HelloLab)
+SANDBOX_LAB(HelloLab)
