@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "process/process.h"
+#include "temp_dir.h"  // TempDir, which the lab tests write their output into
 
 namespace sandbox::testing {
 
@@ -22,24 +23,5 @@ inline ProcessResult runLabProcess(const std::string& lab, std::vector<std::stri
     options.unsetEnv.push_back("WAYLAND_DISPLAY");
     return runProcess(args, options);
 }
-
-// A fresh folder under the system temp folder, removed at the end of the test.
-class TempDir {
-public:
-    TempDir() {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        path_ = std::filesystem::temp_directory_path() /
-                ("sandbox-" + std::string(info->test_suite_name()) + "-" + info->name() + "-" +
-                 std::to_string(::getpid()));
-        std::filesystem::remove_all(path_);
-        std::filesystem::create_directories(path_);
-    }
-    ~TempDir() { std::filesystem::remove_all(path_); }
-    std::string str() const { return path_.string(); }
-    std::string operator/(const std::string& name) const { return (path_ / name).string(); }
-
-private:
-    std::filesystem::path path_;
-};
 
 }  // namespace sandbox::testing

@@ -2,22 +2,23 @@
 // sampled by the GPU in the directions the CPU conventions promise.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <filesystem>
 #include <fstream>
 #include <string>
 
-#include <stb/stb_image.h>  // implementation lives in Debian's libstb.so
-
 #include "core/error.h"
+#include "cube_views.h"
 #include "framebuffer/framebuffer.h"
 #include "gl_fixture.h"
 #include "image/image.h"
+#include "png_file.h"
+#include "temp_dir.h"
 #include "texture/procedural.h"
 #include "texture/texture.h"
 
-namespace fs = std::filesystem;
 using namespace sandbox;
+using sandbox::testing::kCubeFaceViews;
+using sandbox::testing::TempDir;
+using sandbox::testing::TopDownPng;
 
 namespace {
 
@@ -25,16 +26,6 @@ const glm::u8vec4 kRed{255, 0, 0, 255};
 const glm::u8vec4 kBlack{0, 0, 0, 255};
 // 8-bit targets may round a cleared float colour either way.
 constexpr int kRoundingTolerance = 1;
-
-fs::path testFolder() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    fs::path folder = fs::temp_directory_path() / "sandbox_gl_framebuffer" /
-                      (std::string(info->test_suite_name()) + "." + info->name() + "." +
-                       backendName(sandbox::testing::testBackend()));
-    fs::remove_all(folder);
-    fs::create_directories(folder);
-    return folder;
-}
 
 int channelGap(glm::u8vec4 a, glm::u8vec4 b) {
     int gap = 0;
@@ -176,23 +167,18 @@ TEST_F(FramebufferTest, ScissoredTopLeftMarkerIsTopLeftInThePng) {
     EXPECT_EQ(image.at(0, 0), kBlack);
     EXPECT_EQ(image.at(markerW, h - 1), kBlack);
 
-    const fs::path file = testFolder() / "top_left.png";
-    writePng(file.string(), image);
-    int fw = 0, fh = 0, channels = 0;
-    stbi_uc* data = stbi_load(file.string().c_str(), &fw, &fh, &channels, 4);
-    ASSERT_NE(data, nullptr) << stbi_failure_reason();
-    ASSERT_EQ(fw, w);
-    ASSERT_EQ(fh, h);
-    auto fileAt = [&](int column, int rowFromTop) {
-        const stbi_uc* p = data + (rowFromTop * fw + column) * 4;
-        return glm::u8vec4(p[0], p[1], p[2], p[3]);
-    };
+    const TempDir folder;
+    const std::string file = folder / "top_left.png";
+    writePng(file, image);
+    const TopDownPng png(file);
+    ASSERT_TRUE(png.loaded()) << png.error();
+    ASSERT_EQ(png.width(), w);
+    ASSERT_EQ(png.height(), h);
     for (int row = 0; row < h; ++row)
         for (int column = 0; column < w; ++column) {
             const bool inMarker = row < markerH && column < markerW;
-            EXPECT_EQ(fileAt(column, row), inMarker ? kRed : kBlack) << "PNG column " << column << ", row " << row;
+            EXPECT_EQ(png.at(column, row), inMarker ? kRed : kBlack) << "PNG column " << column << ", row " << row;
         }
-    stbi_image_free(data);
 }
 
 TEST_F(FramebufferTest, ReadsDepthFromRenderbufferAndTexture) {
@@ -277,10 +263,10 @@ TEST_F(FramebufferTest, TextureUploadKeepsRowZeroAtTZero) {
 }
 
 TEST_F(FramebufferTest, TextureFromMissingOrCorruptFileNamesTheFile) {
-    const fs::path folder = testFolder();
-    const std::string corrupt = (folder / "corrupt.png").string();
+    const TempDir folder;
+    const std::string corrupt = folder / "corrupt.png";
     std::ofstream(corrupt, std::ios::binary) << "\x89PNG but not really";
-    for (const std::string& path : {(folder / "missing.png").string(), corrupt}) {
+    for (const std::string& path : {folder / "missing.png", corrupt}) {
         try {
             Texture2D::fromFile(path);
             ADD_FAILURE() << "no FileError for " << path;
@@ -289,7 +275,7 @@ TEST_F(FramebufferTest, TextureFromMissingOrCorruptFileNamesTheFile) {
         }
     }
     // And a good file loads with its size.
-    const std::string good = (folder / "good.png").string();
+    const std::string good = folder / "good.png";
     writePng(good, Image(5, 3, kRed));
     const Texture2D texture = Texture2D::fromFile(good);
     EXPECT_EQ(texture.width(), 5);
@@ -328,22 +314,12 @@ TEST_F(FramebufferTest, LabelledCubeMapIsCompleteAndSampledAsDocumented) {
     }
     // The GPU's own face selection finds each marker top-left as seen from inside in a
     // right-handed world (the viewer's right = forward x up), as procedural.h promises.
-    struct View {
-        glm::vec3 forward, up;
-    };
-    const std::array<View, CubeMap::kFaces> views = {{
-        {{1, 0, 0}, {0, 1, 0}},
-        {{-1, 0, 0}, {0, 1, 0}},
-        {{0, 1, 0}, {0, 0, 1}},    // looking up after facing -Z
-        {{0, -1, 0}, {0, 0, -1}},  // looking down after facing -Z
-        {{0, 0, 1}, {0, 1, 0}},
-        {{0, 0, -1}, {0, 1, 0}},
-    }};
+    static_assert(kCubeFaceViews.size() == CubeMap::kFaces);
     const float corner = 0.75f;  // the marker's centre in view coordinates -1..1
     for (int f = 0; f < CubeMap::kFaces; ++f) {
-        const glm::vec3 right = glm::cross(views[f].forward, views[f].up);
-        const glm::vec3 topLeft = views[f].forward + corner * (views[f].up - right);
-        const glm::vec3 topRight = views[f].forward + corner * (views[f].up + right);
+        const sandbox::testing::CubeFaceView& view = kCubeFaceViews[f];
+        const glm::vec3 topLeft = view.forward + corner * (view.up - view.right());
+        const glm::vec3 topRight = view.forward + corner * (view.up + view.right());
         EXPECT_EQ(program.sample(pixel, topLeft), kCubeLabelColour) << "face " << f;
         EXPECT_EQ(program.sample(pixel, topRight), kCubeFaceColours[f]) << "face " << f;
     }

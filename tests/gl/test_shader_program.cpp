@@ -8,12 +8,11 @@
 
 #include <glm/glm.hpp>
 
-#include <unistd.h>
-
 #include "core/error.h"
 #include "core/paths.h"
 #include "gl_fixture.h"
 #include "shader/program.h"
+#include "temp_dir.h"
 
 namespace sandbox {
 namespace {
@@ -52,25 +51,13 @@ class ShaderProgramTest : public testing::GLTest {
 protected:
     void SetUp() override {
         GLTest::SetUp();
-        const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-        // The pid keeps parallel runs (one per GL back-end) apart.
-        root_ = fs::temp_directory_path() /
-                ("sandbox_shader_program_" + std::to_string(::getpid()) + "_" + test->name());
-        fs::remove_all(root_);
-        fs::create_directories(root_);
-        setShaderRoot(root_.string());
+        setShaderRoot(root_.str());
     }
-    void TearDown() override {
-        setShaderRoot("");
-        fs::remove_all(root_);
-    }
+    void TearDown() override { setShaderRoot(""); }
 
     // Writes root/relative and returns its absolute path.
     std::string write(const std::string& relative, const std::string& text) {
-        const fs::path path = root_ / relative;
-        fs::create_directories(path.parent_path());
-        std::ofstream(path) << text;
-        return path.string();
+        return root_.write(relative, text);
     }
 
     // Rewrites a file with a modification time later than any before: saving twice within
@@ -81,7 +68,7 @@ protected:
         fs::last_write_time(path, fs::file_time_type::clock::now() + std::chrono::seconds(bumps_));
     }
 
-    fs::path root_;
+    testing::TempDir root_;  // per test and process; removed with the fixture
     int bumps_ = 0;
 };
 
@@ -168,7 +155,7 @@ TEST_F(ShaderProgramTest, LineMappingAlsoHoldsForGlsl150) {
                                    "out vec4 fragColor;\n"
                                    "void main() { fragColor = vec4(undeclared); }\n");  // line 4
     const std::string error = buildError("a.vert", "a.frag");
-    EXPECT_TRUE(contains(error, (root_ / "lib.glsl").string() + ":3: error: ")) << error;
+    EXPECT_TRUE(contains(error, (root_ / "lib.glsl") + ":3: error: ")) << error;
     EXPECT_TRUE(contains(error, frag + ":4: error: ")) << error;
 }
 
@@ -207,7 +194,7 @@ TEST_F(ShaderProgramTest, MissingMainIsALinkErrorNamingBothStages) {
 TEST_F(ShaderProgramTest, MissingFileNamesThePath) {
     write("a.vert", kVertex);
     EXPECT_EQ(buildError("a.vert", "lab/missing.frag"),
-              (root_ / "lab/missing.frag").string() + ": cannot open shader file");
+              (root_ / "lab/missing.frag") + ": cannot open shader file");
 }
 
 TEST_F(ShaderProgramTest, GoodProgramSetsEveryUniformType) {
@@ -261,8 +248,8 @@ TEST_F(ShaderProgramTest, UnknownUniformWarnsOncePerName) {
     EXPECT_EQ(count(log, "uniform 'uTypo' not found (unknown name, or unused so the compiler removed it)"), 1)
         << log;
     EXPECT_EQ(count(log, "uniform 'uUnused' not found"), 1) << log;
-    EXPECT_TRUE(contains(log, "warning: " + (root_ / "a.vert").string() + ", " +
-                                  (root_ / "a.frag").string() + ": uniform 'uTypo'"))
+    EXPECT_TRUE(contains(log, "warning: " + (root_ / "a.vert") + ", " +
+                                  (root_ / "a.frag") + ": uniform 'uTypo'"))
         << log;
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
@@ -370,7 +357,7 @@ TEST_F(ShaderProgramTest, ReloadRebuildsEvenWhenNothingChanged) {
     ::testing::internal::CaptureStderr();
     EXPECT_TRUE(program.reload());
     EXPECT_EQ(::testing::internal::GetCapturedStderr(),
-              "reloaded " + (root_ / "a.vert").string() + ", " + (root_ / "a.frag").string() + "\n");
+              "reloaded " + (root_ / "a.vert") + ", " + (root_ / "a.frag") + "\n");
     EXPECT_NE(program.id(), before);
     EXPECT_EQ(glIsProgram(before), GL_FALSE);
 }

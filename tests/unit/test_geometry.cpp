@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <sstream>
@@ -18,10 +17,12 @@
 #include "core/error.h"
 #include "geometry/mesh.h"
 #include "geometry/obj.h"
+#include "temp_dir.h"
 
 namespace {
 
 using sandbox::MeshData;
+using sandbox::testing::TempDir;
 
 constexpr float kUnitTolerance = 1e-5f;     // unit normals, sphere radii
 constexpr float kTangentTolerance = 1e-4f;  // unit tangents, tangent . normal
@@ -320,12 +321,6 @@ TEST(GeometryValidate, RejectsInconsistentMeshes) {
 
 std::string dataPath(const std::string& name) { return std::string(SANDBOX_TEST_DATA) + "/" + name; }
 
-std::string writeTempFile(const std::string& name, const std::string& text) {
-    const std::string path = ::testing::TempDir() + name;
-    std::ofstream(path, std::ios::binary) << text;
-    return path;
-}
-
 // A minimal OBJ writer: every vertex gets v, vt and vn lines with the same number.
 std::string toObj(const MeshData& mesh) {
     std::ostringstream out;
@@ -397,7 +392,8 @@ TEST(ObjLoader, TriangulatesQuadsAndLeavesMissingAttributesEmpty) {
 
 TEST(ObjLoader, RoundTripsAGeneratedSphere) {
     const MeshData sphere = sandbox::makeUVSphere(1.25f, 12, 7);
-    const MeshData loaded = sandbox::loadObj(writeTempFile("geometry_round_trip.obj", toObj(sphere)));
+    const TempDir folder;
+    const MeshData loaded = sandbox::loadObj(folder.write("geometry_round_trip.obj", toObj(sphere)));
     ASSERT_EQ(loaded.vertexCount(), sphere.vertexCount());
     ASSERT_EQ(loaded.triangleCount(), sphere.triangleCount());
     ASSERT_EQ(loaded.normals.size(), loaded.vertexCount());
@@ -414,8 +410,8 @@ TEST(ObjLoader, RoundTripsAGeneratedSphere) {
 }
 
 TEST(ObjLoader, AcceptsNegativeIndicesAndCrlf) {
-    const std::string path =
-        writeTempFile("geometry_relative.obj", "v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf -3 -2 -1\r\n");
+    const TempDir folder;
+    const std::string path = folder.write("geometry_relative.obj", "v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf -3 -2 -1\r\n");
     const MeshData mesh = sandbox::loadObj(path);
     EXPECT_EQ(mesh.vertexCount(), 3u);
     EXPECT_EQ(mesh.positions[1], glm::vec3(1, 0, 0));
@@ -432,7 +428,8 @@ TEST(ObjLoader, MissingFileNamesThePath) {
 }
 
 TEST(ObjLoader, FileWithoutFacesIsAnError) {
-    const std::string path = writeTempFile("geometry_no_faces.obj", "v 0 0 0\nv 1 0 0\n");
+    const TempDir folder;
+    const std::string path = folder.write("geometry_no_faces.obj", "v 0 0 0\nv 1 0 0\n");
     EXPECT_THROW(sandbox::loadObj(path), sandbox::FileError);
 }
 
@@ -449,7 +446,8 @@ class ObjMalformed : public ::testing::TestWithParam<Malformed> {};
 
 TEST_P(ObjMalformed, NamesFileAndLine) {
     const Malformed& bad = GetParam();
-    const std::string path = bad.text.empty() ? dataPath(bad.name) : writeTempFile(bad.name, bad.text);
+    const TempDir folder;
+    const std::string path = bad.text.empty() ? dataPath(bad.name) : folder.write(bad.name, bad.text);
     try {
         sandbox::loadObj(path);
         FAIL() << "no exception";

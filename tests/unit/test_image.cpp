@@ -1,21 +1,23 @@
 // Image storage, PNG files (and their orientation) and the tolerant image comparison.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <stb/stb_image.h>  // implementation lives in Debian's libstb.so
+#include <utility>
 
 #include "core/error.h"
 #include "image/compare.h"
 #include "image/image.h"
+#include "png_file.h"
+#include "temp_dir.h"
+#include "thrown_message.h"
 
-namespace fs = std::filesystem;
 using sandbox::CompareOptions;
 using sandbox::CompareResult;
 using sandbox::FileError;
 using sandbox::Image;
+using sandbox::testing::TempDir;
+using sandbox::testing::TopDownPng;
 
 namespace {
 
@@ -23,16 +25,6 @@ const glm::u8vec4 kRed{255, 0, 0, 255};
 const glm::u8vec4 kBlue{0, 0, 255, 255};
 const glm::u8vec4 kWhite{255, 255, 255, 255};
 const glm::u8vec4 kBlack{0, 0, 0, 255};
-
-// A fresh folder per test, under the system temp folder.
-fs::path testFolder() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    fs::path folder = fs::temp_directory_path() / "sandbox_unit_image" /
-                      (std::string(info->test_suite_name()) + "." + info->name());
-    fs::remove_all(folder);
-    fs::create_directories(folder);
-    return folder;
-}
 
 // A picture with several colours and an alpha ramp, so any mix-up shows.
 Image makeGradient(int w, int h) {
@@ -51,15 +43,12 @@ Image makeVerticalEdge(int w, int h, int edge, glm::u8vec4 left, glm::u8vec4 rig
     return image;
 }
 
+// The FileError's message; a test failure when `action` throws none.
 template <typename F>
 std::string fileErrorMessage(F&& action) {
-    try {
-        action();
-    } catch (const FileError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "no FileError thrown";
-    return "";
+    const std::string message = sandbox::testing::thrownMessage<FileError>(std::forward<F>(action));
+    if (message.empty()) ADD_FAILURE() << "no FileError thrown";
+    return message;
 }
 
 }  // namespace
@@ -87,53 +76,51 @@ TEST(Image, FloatImageKeepsValuesOutsideZeroToOne) {
 // ---- PNG files ----
 
 TEST(Png, RoundTripKeepsEveryPixel) {
-    const fs::path file = testFolder() / "nested" / "folder" / "gradient.png";  // folders made by writePng
+    const TempDir folder;
+    const std::string file = folder / "nested/folder/gradient.png";  // folders made by writePng
     const Image original = makeGradient(17, 9);
-    sandbox::writePng(file.string(), original);
-    EXPECT_EQ(sandbox::readPng(file.string()), original);
+    sandbox::writePng(file, original);
+    EXPECT_EQ(sandbox::readPng(file), original);
 }
 
 TEST(Png, TopOfImageIsFirstRowOfFile) {
     const int w = 8, h = 6;
     Image image(w, h, kBlack);
     image.set(0, h - 1, kRed);  // top-left: highest y, lowest x (rows are bottom-up)
-    const fs::path file = testFolder() / "marker.png";
-    sandbox::writePng(file.string(), image);
+    const TempDir folder;
+    const std::string file = folder / "marker.png";
+    sandbox::writePng(file, image);
 
     // Decode with stb directly: rows come top row first, which is how every viewer shows it.
-    int fw = 0, fh = 0, channels = 0;
-    stbi_uc* data = stbi_load(file.string().c_str(), &fw, &fh, &channels, 4);
-    ASSERT_NE(data, nullptr) << stbi_failure_reason();
-    ASSERT_EQ(fw, w);
-    ASSERT_EQ(fh, h);
-    auto fileAt = [&](int column, int rowFromTop) {
-        const stbi_uc* p = data + (rowFromTop * fw + column) * 4;
-        return glm::u8vec4(p[0], p[1], p[2], p[3]);
-    };
-    EXPECT_EQ(fileAt(0, 0), kRed) << "marker must be in the file's first (top) row";
-    EXPECT_EQ(fileAt(0, h - 1), kBlack);
-    EXPECT_EQ(fileAt(w - 1, 0), kBlack);
-    stbi_image_free(data);
+    const TopDownPng png(file);
+    ASSERT_TRUE(png.loaded()) << png.error();
+    ASSERT_EQ(png.width(), w);
+    ASSERT_EQ(png.height(), h);
+    EXPECT_EQ(png.at(0, 0), kRed) << "marker must be in the file's first (top) row";
+    EXPECT_EQ(png.at(0, h - 1), kBlack);
+    EXPECT_EQ(png.at(w - 1, 0), kBlack);
 }
 
 TEST(Png, MissingFileThrowsFileErrorNamingIt) {
-    const std::string path = (testFolder() / "does_not_exist.png").string();
+    const TempDir folder;
+    const std::string path = folder / "does_not_exist.png";
     const std::string message = fileErrorMessage([&] { sandbox::readPng(path); });
     EXPECT_NE(message.find(path), std::string::npos) << message;
 }
 
 TEST(Png, CorruptFileThrowsFileErrorNamingIt) {
-    const std::string path = (testFolder() / "garbage.png").string();
+    const TempDir folder;
+    const std::string path = folder / "garbage.png";
     std::ofstream(path, std::ios::binary) << "this is not an image \x01\x02\x03\xff";
     const std::string message = fileErrorMessage([&] { sandbox::readPng(path); });
     EXPECT_NE(message.find(path), std::string::npos) << message;
 }
 
 TEST(Png, UnwritablePathThrowsFileErrorNamingIt) {
-    const fs::path folder = testFolder();
-    const fs::path blocker = folder / "a_file";
+    const TempDir folder;
+    const std::string blocker = folder / "a_file";
     std::ofstream(blocker) << "x";
-    const std::string path = (blocker / "image.png").string();  // parent is a file
+    const std::string path = folder / "a_file/image.png";  // parent is a file
     const std::string message = fileErrorMessage([&] { sandbox::writePng(path, Image(2, 2)); });
     EXPECT_NE(message.find(path), std::string::npos) << message;
 }

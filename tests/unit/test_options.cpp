@@ -8,6 +8,7 @@
 #include "app/options.h"
 #include "app/params.h"
 #include "core/error.h"
+#include "thrown_message.h"
 
 using namespace sandbox;
 
@@ -19,19 +20,10 @@ Options parse(std::initializer_list<const char*> args) {
     return parseOptions(int(argv.size()), argv.data());
 }
 
-// The UsageError's message, or "" when there was none.
-template <typename F>
-std::string usageMessage(F&& f) {
-    try {
-        f();
-    } catch (const UsageError& e) {
-        return e.what();
-    }
-    return "";
-}
-
-#define EXPECT_USAGE_ERROR_MENTIONS(expr, text) \
-    EXPECT_NE(usageMessage([&] { expr; }).find(text), std::string::npos) << usageMessage([&] { expr; })
+// Fails unless `expr` throws a UsageError whose message contains `text` (none thrown: "").
+#define EXPECT_USAGE_ERROR_MENTIONS(expr, text)                                                          \
+    EXPECT_NE(sandbox::testing::thrownMessage<UsageError>([&] { expr; }).find(text), std::string::npos) \
+        << sandbox::testing::thrownMessage<UsageError>([&] { expr; })
 
 }  // namespace
 

@@ -1,20 +1,16 @@
 // #include resolution, #line directives and driver-log mapping (common/shader/source.h).
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
 #include <regex>
 #include <sstream>
-
-#include <unistd.h>
 
 #include "core/error.h"
 #include "core/paths.h"
 #include "shader/source.h"
+#include "temp_dir.h"
 
 namespace sandbox {
 namespace {
-namespace fs = std::filesystem;
 
 // Files with a marker line each, at lines chosen by writeMarked().
 struct MarkedProgram {
@@ -24,27 +20,15 @@ struct MarkedProgram {
 // A fresh folder per test that is also the shader root.
 class ShaderSourceTest : public ::testing::Test {
 protected:
-    void SetUp() override {
-        const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-        // The pid keeps parallel runs (one per GL back-end) apart.
-        root_ = fs::temp_directory_path() /
-                ("sandbox_shader_source_" + std::to_string(::getpid()) + "_" + test->name());
-        fs::remove_all(root_);
-        fs::create_directories(root_);
-        setShaderRoot(root_.string());
-    }
+    void SetUp() override { setShaderRoot(root_.str()); }
     void TearDown() override {
         setShaderRoot("");
         setShaderOverlays({});
-        fs::remove_all(root_);
     }
 
     // Writes root/relative and returns its absolute path.
     std::string write(const std::string& relative, const std::string& text) {
-        const fs::path path = root_ / relative;
-        fs::create_directories(path.parent_path());
-        std::ofstream(path) << text;
-        return path.string();
+        return root_.write(relative, text);
     }
 
     // The stage file includes lib.glsl, which includes inner.glsl; the stage file then
@@ -64,7 +48,7 @@ protected:
         return p;
     }
 
-    fs::path root_;
+    testing::TempDir root_;  // per test and process; removed with the fixture
 };
 
 std::string errorOf(const std::string& path) {
@@ -172,7 +156,7 @@ TEST_F(ShaderSourceTest, MissingIncludeIsWatchedForHotReload) {
     EXPECT_THROW(preprocessInto(stage, partial), ShaderError);
     ASSERT_GE(partial.files.size(), 2u);
     EXPECT_EQ(partial.files[0], stage);
-    EXPECT_EQ(partial.files[1], (root_ / "lab/later.glsl").string());
+    EXPECT_EQ(partial.files[1], root_ / "lab/later.glsl");
 }
 
 TEST_F(ShaderSourceTest, IncludeCycleIsAnError) {
@@ -183,7 +167,7 @@ TEST_F(ShaderSourceTest, IncludeCycleIsAnError) {
 }
 
 TEST_F(ShaderSourceTest, MissingStageFile) {
-    EXPECT_EQ(errorOf("lab/none.frag"), (root_ / "lab/none.frag").string() + ": cannot open shader file");
+    EXPECT_EQ(errorOf("lab/none.frag"), (root_ / "lab/none.frag") + ": cannot open shader file");
 }
 
 TEST_F(ShaderSourceTest, MalformedIncludeNamesTheLine) {
@@ -282,7 +266,7 @@ TEST_F(ShaderSourceTest, OverlaidFileFindsTheProjectsNeighbours) {
     // A solution overlay replaces a.frag only; its include still finds lab/helper.glsl.
     const std::string overlaid = write("solutions/lab/a.frag", "#version 330 core\n#include \"helper.glsl\"\n");
     const std::string helper = write("lab/helper.glsl", "float helper;\n");
-    setShaderOverlays({(root_ / "solutions").string()});
+    setShaderOverlays({root_ / "solutions"});
     const ShaderSource source = preprocess("lab/a.frag");
     EXPECT_EQ(source.files.at(0), overlaid);
     EXPECT_EQ(source.files.at(1), helper);

@@ -13,10 +13,12 @@
 #include <glm/gtc/constants.hpp>
 
 #include "core/error.h"
+#include "cube_views.h"
 #include "texture/procedural.h"
 #include "texture/texture.h"
 
 using sandbox::Image;
+using sandbox::testing::kCubeFaceViews;
 
 namespace {
 
@@ -188,22 +190,12 @@ TEST(Procedural, LabelledCubeFacesHaveDistinctColoursAndLabels) {
 TEST(Procedural, LabelledCubeMarkerIsTopLeftSeenFromInside) {
     const int n = 64;
     const auto faces = sandbox::makeLabelledCubeFaces(n);
-    struct View {
-        glm::vec3 forward, up;
-    };
-    const std::array<View, 6> views = {{
-        {{1, 0, 0}, {0, 1, 0}},
-        {{-1, 0, 0}, {0, 1, 0}},
-        {{0, 1, 0}, {0, 0, 1}},    // looking up after facing -Z
-        {{0, -1, 0}, {0, 0, -1}},  // looking down after facing -Z
-        {{0, 0, 1}, {0, 1, 0}},
-        {{0, 0, -1}, {0, 1, 0}},
-    }};
+    static_assert(kCubeFaceViews.size() == 6);
     const float corner = 0.75f;  // the marker's centre, in view coordinates -1..1
     for (int f = 0; f < 6; ++f) {
-        const glm::vec3 right = glm::cross(views[f].forward, views[f].up);
+        const sandbox::testing::CubeFaceView& view = kCubeFaceViews[f];
         auto colourSeen = [&](float across, float upwards) {
-            const CubeLookup hit = glCubeLookup(views[f].forward + across * right + upwards * views[f].up);
+            const CubeLookup hit = glCubeLookup(view.forward + across * view.right() + upwards * view.up);
             EXPECT_EQ(hit.face, f);
             const glm::ivec2 p = facePixel(hit.s, hit.t, n);
             return faces[hit.face].at(p.x, p.y);
