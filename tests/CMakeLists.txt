@@ -34,3 +34,25 @@ target_include_directories(cli_tests PRIVATE "${CMAKE_SOURCE_DIR}/labs/00_hello"
 get_property(lab_targets GLOBAL PROPERTY SANDBOX_LAB_TARGETS)
 add_dependencies(cli_tests ${lab_targets})
 sandbox_add_backend_tests(cli cli_tests 600)
+
+# The grader: the graded tests of every lab (graded/), the engine that runs them in child
+# processes and writes the results (grading/), and every lab, linked in to render in-process.
+file(GLOB grader_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/grading/*.cpp"
+                                           "${CMAKE_CURRENT_SOURCE_DIR}/graded/*.cpp")
+add_executable(grader ${grader_sources})
+target_include_directories(grader PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/grading")
+target_link_libraries(grader PRIVATE sandbox_common GTest::gtest)
+foreach(lab IN LISTS lab_targets)
+  target_link_libraries(grader PRIVATE lab_${lab})
+endforeach()
+set_target_properties(grader PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+# The grader's own proof that it can fail (solutions full marks, starters less, every
+# mistake in tests/mistakes/ caught by name), under each headless back-end. Debian's python3
+# has python3-jsonschema.
+foreach(backend IN LISTS SANDBOX_HEADLESS_BACKENDS)
+  add_test(NAME grading.${backend}
+           COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/grading/check_grader.py"
+                   --grader $<TARGET_FILE:grader> --root "${CMAKE_SOURCE_DIR}")
+  set_tests_properties(grading.${backend} PROPERTIES ENVIRONMENT "SANDBOX_GL=${backend}" TIMEOUT 1800)
+endforeach()

@@ -1,0 +1,250 @@
+// The grader. The parent runs each lab's graded tests in a child process (this same program
+// with --child) under a time limit, reads what the child reported test by test, and writes
+// the table, results.json, junit.xml and report.html. A crash or a hang in a student's code
+// costs only the test that was running: the parent starts a new child for the tests left.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <set>
+
+#include "app/lab_registry.h"
+#include "core/error.h"
+#include "core/paths.h"
+#include "harness.h"
+#include "process/process.h"
+#include "registry.h"
+#include "results.h"
+
+namespace fs = std::filesystem;
+using namespace grading;
+
+namespace {
+
+constexpr double kDefaultTestSeconds = 30.0;
+// Start-up and context creation of a child, on top of its tests' time.
+constexpr double kChildStartSeconds = 30.0;
+constexpr int kExitGraderFailed = 1;
+
+struct Arguments {
+    std::vector<int> labs;
+    std::string submission, out = "out/grade", childReport, gl;
+    bool solution = false, brief = false;
+    double testSeconds = kDefaultTestSeconds;
+};
+
+std::string labName(int lab) {
+    char prefix[8];
+    std::snprintf(prefix, sizeof prefix, "%02d_", lab);
+    for (const std::string& name : sandbox::registeredLabs())
+        if (name.rfind(prefix, 0) == 0) return name;
+    return "lab " + std::to_string(lab);
+}
+
+Arguments parseArguments(int argc, char** argv) {
+    Arguments a;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) throw sandbox::UsageError(arg + ": needs a value");
+            return argv[++i];
+        };
+        if (arg == "--lab") {
+            const std::string v = value();
+            const int n = std::atoi(v.c_str());
+            const auto labs = gradedLabs();
+            if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos ||
+                std::find(labs.begin(), labs.end(), n) == labs.end()) {
+                std::string known;
+                for (int l : labs) known += (known.empty() ? "" : ", ") + std::to_string(l);
+                throw sandbox::UsageError("--lab " + v + ": no graded lab with that number (graded labs: " + known + ")");
+            }
+            a.labs.push_back(n);
+        } else if (arg == "--submission") {
+            a.submission = fs::absolute(value()).lexically_normal().string();
+            if (!fs::is_directory(a.submission)) throw sandbox::UsageError("--submission " + a.submission + ": no such folder");
+        } else if (arg == "--solution") a.solution = true;
+        else if (arg == "--out") a.out = value();
+        else if (arg == "--gl") a.gl = value();
+        else if (arg == "--brief") a.brief = true;
+        else if (arg == "--test-timeout") a.testSeconds = std::atof(value().c_str());
+        else if (arg == "--child") a.childReport = value();
+        else if (arg.rfind("--gtest_", 0) == 0) continue;  // for the child's GoogleTest
+        else throw sandbox::UsageError(arg + ": unknown option (grader [--lab N]... [--submission DIR] [--solution] [--out DIR] [--gl B] [--brief] [--test-timeout S])");
+    }
+    if (a.solution && !a.submission.empty()) throw sandbox::UsageError("--solution and --submission: give one or the other");
+    if (a.testSeconds <= 0) throw sandbox::UsageError("--test-timeout: expected seconds > 0");
+    if (a.labs.empty()) a.labs = gradedLabs();
+    return a;
+}
+
+// ---- child: runs one lab's tests and reports each as it ends ----
+
+class ReportingListener : public ::testing::EmptyTestEventListener {
+public:
+    ReportingListener(const std::string& path, double testSeconds) : file_(std::fopen(path.c_str(), "a")), seconds_(testSeconds) {}
+    ~ReportingListener() override {
+        if (file_) std::fclose(file_);
+    }
+    void OnTestStart(const ::testing::TestInfo& info) override {
+        currentImages().clear();
+        messages_.clear();
+        write(startLine(infoOf(info)));
+        // The default action of SIGALRM ends the process: a hang becomes "timed out".
+        alarm(static_cast<unsigned>(std::max(1.0, seconds_)));
+    }
+    void OnTestPartResult(const ::testing::TestPartResult& part) override {
+        if (part.failed()) messages_ += (messages_.empty() ? "" : "\n") + cleanMessage(part.summary());
+    }
+    void OnTestEnd(const ::testing::TestInfo& info) override {
+        alarm(0);
+        TestResult r;
+        r.test = infoOf(info);
+        r.passed = info.result()->Passed();
+        r.message = messages_;
+        for (const auto& i : currentImages()) r.images.push_back({i.label, i.expected, i.yours, i.diff});
+        write(endLine(r));
+    }
+
+private:
+    static GradedTestInfo infoOf(const ::testing::TestInfo& info) {
+        return {info.test_suite_name(), info.name(), 0, 0};
+    }
+    // An exception thrown in a test (a shader that does not compile) reads as its message.
+    static std::string cleanMessage(std::string s) {
+        const std::string prefix = "C++ exception with description \"", suffix = "\" thrown in the test body.";
+        if (s.rfind(prefix, 0) == 0 && s.size() > prefix.size() + suffix.size() &&
+            s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0)
+            s = s.substr(prefix.size(), s.size() - prefix.size() - suffix.size());
+        while (!s.empty() && s.back() == '\n') s.pop_back();
+        return s;
+    }
+    void write(const std::string& line) {
+        if (!file_) return;
+        std::fputs(line.c_str(), file_);
+        std::fflush(file_);
+    }
+    std::FILE* file_;
+    double seconds_;
+    std::string messages_;
+};
+
+int runChild(int argc, char** argv, const Arguments& a) {
+    ::testing::InitGoogleTest(&argc, argv);
+    setConfig({a.labs.front(), a.submission, a.solution, a.out});
+    auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
+    delete listeners.Release(listeners.default_result_printer());
+    listeners.Append(new ReportingListener(a.childReport, a.testSeconds));
+    // The parent reads the reported results, not the exit code.
+    if (RUN_ALL_TESTS() != 0) return 0;
+    return 0;
+}
+
+// ---- parent ----
+
+// The child's own alarm (SIGALRM) and the parent's overall limit both read as a time-out.
+std::string describeEnd(const sandbox::ProcessResult& p, double testSeconds) {
+    if (p.timedOut || (!p.exited && p.signal == SIGALRM)) {
+        std::ostringstream s;
+        s << "timed out after " << testSeconds << " s";
+        return s.str();
+    }
+    if (!p.exited) return "crashed (signal " + std::to_string(p.signal) + ")";
+    return "stopped with exit code " + std::to_string(p.exitCode);
+}
+
+LabResult gradeLab(int lab, const Arguments& a, const std::string& self) {
+    LabResult result{lab, labName(lab), {}};
+    std::vector<GradedTestInfo> remaining = gradedTestsOfLab(lab);
+    std::map<std::string, TestResult> done;
+    const std::string reportPath = fs::absolute(a.out).string() + "/.child-" + std::to_string(lab) + ".txt";
+    while (!remaining.empty()) {
+        std::string filter;
+        for (const auto& t : remaining) filter += (filter.empty() ? "" : ":") + t.fullName();
+        fs::remove(reportPath);
+        std::vector<std::string> args = {self, "--child", reportPath, "--lab", std::to_string(lab), "--out",
+                                         fs::absolute(a.out).string(), "--test-timeout", std::to_string(a.testSeconds),
+                                         "--gtest_filter=" + filter};
+        if (!a.submission.empty()) args.insert(args.end(), {"--submission", a.submission});
+        if (a.solution) args.push_back("--solution");
+        sandbox::ProcessOptions options;
+        options.timeoutSeconds = kChildStartSeconds + a.testSeconds * double(remaining.size());
+        if (!a.gl.empty()) options.setEnv["SANDBOX_GL"] = a.gl;
+        const sandbox::ProcessResult p = sandbox::runProcess(args, options);
+
+        std::ifstream in(reportPath);
+        const ChildReport report = parseChildReport(std::string(std::istreambuf_iterator<char>(in), {}));
+        for (const TestResult& r : report.finished) done[r.test.fullName()] = r;
+        // The test that started and never ended is the one that crashed or hung.
+        std::string culprit;
+        for (const std::string& s : report.started)
+            if (!done.count(s)) culprit = s;
+        if (!culprit.empty()) {
+            TestResult r;
+            r.message = "your code " + describeEnd(p, a.testSeconds) + " during this test";
+            done[culprit] = r;
+        } else if (report.finished.empty()) {
+            // Nothing ran at all: the child could not start (no GL context, say).
+            const std::string why = "the grader could not run this lab's tests (" + describeEnd(p, a.testSeconds) +
+                                    "): " + (p.err.empty() ? p.out : p.err);
+            for (const auto& t : remaining) done[t.fullName()] = TestResult{t, false, why, {}};
+        }
+        std::vector<GradedTestInfo> next;
+        for (const auto& t : remaining)
+            if (!done.count(t.fullName())) next.push_back(t);
+        if (next.size() == remaining.size()) break;  // no progress: give up on the rest
+        remaining = next;
+    }
+    fs::remove(reportPath);
+    for (const GradedTestInfo& t : gradedTestsOfLab(lab)) {
+        TestResult r = done.count(t.fullName()) ? done[t.fullName()] : TestResult{t, false, "not run", {}};
+        r.test = t;
+        result.tests.push_back(r);
+    }
+    return result;
+}
+
+void writeFile(const std::string& path, const std::string& text) {
+    std::ofstream out(path);
+    out << text;
+    if (!out) throw sandbox::FileError(path + ": cannot write");
+}
+
+int runParent(const Arguments& a, const std::string& self) {
+    const auto start = std::chrono::steady_clock::now();
+    fs::create_directories(a.out + "/images");
+    std::vector<LabResult> labs;
+    for (int lab : a.labs) labs.push_back(gradeLab(lab, a, self));
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    printTable(std::cout, labs, a.brief);
+    writeFile(a.out + "/results.json", gradescopeJson(labs, seconds));
+    writeFile(a.out + "/junit.xml", junitXml(labs));
+    writeFile(a.out + "/report.html", htmlReport(labs));
+    std::cout << "\nwrote " << a.out << "/results.json, junit.xml, report.html (" << std::fixed
+              << std::setprecision(1) << seconds << " s)\n";
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        const Arguments a = parseArguments(argc, argv);
+        if (!a.childReport.empty()) return runChild(argc, argv, a);
+        return runParent(a, fs::canonical("/proc/self/exe").string());
+    } catch (const sandbox::Error& e) {
+        std::cerr << "grader: " << e.what() << "\n";
+        return int(e.code());
+    } catch (const std::exception& e) {
+        std::cerr << "grader: " << e.what() << "\n";
+        return kExitGraderFailed;
+    }
+}

@@ -1,0 +1,203 @@
+#include "harness.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "app/lab_registry.h"
+#include "context/context.h"
+#include "core/paths.h"
+#include "framebuffer/framebuffer.h"
+#include "gl/gl.h"
+#include "shader/program.h"
+
+namespace fs = std::filesystem;
+
+namespace grading {
+namespace {
+
+constexpr int kCasesPerRow = 64;
+constexpr int kInputs = 4;
+constexpr int kMessageDigits = 6;
+
+Config& mutableConfig() {
+    static Config c;
+    return c;
+}
+
+int labOfStudentFile(const std::string& relative) {
+    // "01_diffuse/diffuse.glsl" -> 1
+    return std::atoi(relative.substr(0, relative.find('_')).c_str());
+}
+
+// A float texture of one input per case, row by row.
+GLuint uploadInputs(const std::vector<GpuCase>& cases, int which, int width, int height) {
+    std::vector<float> data(size_t(width) * height * 4, 0.0f);
+    for (size_t i = 0; i < cases.size(); ++i)
+        for (int c = 0; c < 4; ++c) data[i * 4 + c] = cases[i].in[which][c];
+    GLuint texture = 0;
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, width, height, 0, GL_RGBA, GL_FLOAT, data.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    return texture;
+}
+
+std::string harnessFolder() {
+    static const std::string dir = [] {
+        const fs::path p = fs::temp_directory_path() / ("sandbox-grading-" + std::to_string(::getpid()));
+        fs::create_directories(p);
+        return p.string();
+    }();
+    return dir;
+}
+
+void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+std::string imagePath(const std::string& label, const char* kind) {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = std::string(info->test_suite_name()) + "." + info->name() + "." + label + "." + kind + ".png";
+    for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' && c != '-') c = '_';
+    return "images/" + name;
+}
+
+}  // namespace
+
+void setConfig(const Config& config) { mutableConfig() = config; }
+const Config& config() { return mutableConfig(); }
+
+sandbox::Context& glContext() {
+    static std::unique_ptr<sandbox::Context> context = [] {
+        sandbox::ContextOptions options;
+        const char* env = std::getenv("SANDBOX_GL");
+        options.backend = sandbox::parseBackend(env && *env ? env : "egl");
+        options.visible = false;
+        options.width = options.height = 1;
+        return sandbox::createContext(options);
+    }();
+    return *context;
+}
+
+void useShaders(Shaders which) {
+    const std::string solutions = sandbox::sourceRoot() + "/shaders/solutions/";
+    const Config& c = config();
+    std::map<std::string, std::string> overrides;
+    for (const std::string& f : sandbox::studentFiles()) {
+        const bool underTest = which == Shaders::Student && labOfStudentFile(f) == c.lab && !c.solution;
+        if (!underTest) overrides[f] = solutions + f;
+        else if (!c.submission.empty()) overrides[f] = c.submission + "/shaders/" + f;
+        else overrides[f] = sandbox::sourceRoot() + "/shaders/" + f;
+    }
+    sandbox::setShaderOverlays({});
+    sandbox::setShaderOverrides(overrides);
+}
+
+std::vector<glm::vec4> evaluateGlsl(const std::vector<std::string>& includes, const std::string& body,
+                                    const std::vector<GpuCase>& cases) {
+    glContext();
+    const int width = kCasesPerRow;
+    const int height = int((cases.size() + kCasesPerRow - 1) / kCasesPerRow);
+    std::ostringstream frag;
+    frag << "#version 330 core\n";
+    for (const std::string& inc : includes) frag << "#include \"" << inc << "\"\n";
+    frag << "uniform sampler2D uIn0, uIn1, uIn2, uIn3;\nout vec4 result;\nvoid main() {\n"
+            "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
+            "    vec4 in0 = texelFetch(uIn0, p, 0), in1 = texelFetch(uIn1, p, 0);\n"
+            "    vec4 in2 = texelFetch(uIn2, p, 0), in3 = texelFetch(uIn3, p, 0);\n"
+         << "    " << body << "\n}\n";
+    // A triangle that covers the whole target, from gl_VertexID alone.
+    const std::string vert =
+        "#version 330 core\nvoid main() {\n"
+        "    vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);\n"
+        "    gl_Position = vec4(2.0 * p - 1.0, 0.0, 1.0);\n}\n";
+    static int harnessCount = 0;
+    const std::string base = harnessFolder() + "/harness" + std::to_string(harnessCount++);
+    writeText(base + ".vert", vert);
+    writeText(base + ".frag", frag.str());
+    sandbox::Program program = sandbox::Program::fromFiles(base + ".vert", base + ".frag");
+
+    GLuint textures[kInputs];
+    for (int i = 0; i < kInputs; ++i) textures[i] = uploadInputs(cases, i, width, height);
+    sandbox::Framebuffer target(width, height, sandbox::ColorFormat::RGBA32F, sandbox::DepthAttachment::None);
+    target.bind();
+    program.use();
+    for (int i = 0; i < kInputs; ++i) {
+        glActiveTexture(GL_TEXTURE0 + i);
+        glBindTexture(GL_TEXTURE_2D, textures[i]);
+        program.setTexture("uIn" + std::to_string(i), i);
+    }
+    GLuint vao = 0;
+    glGenVertexArrays(1, &vao);
+    glBindVertexArray(vao);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    const sandbox::ImageF image = target.readColorFloat();
+    glDeleteVertexArrays(1, &vao);
+    glDeleteTextures(kInputs, textures);
+    glActiveTexture(GL_TEXTURE0);
+
+    std::vector<glm::vec4> results(cases.size());
+    for (size_t i = 0; i < cases.size(); ++i) results[i] = image.at(int(i % width), int(i / width));
+    return results;
+}
+
+sandbox::Image renderView(const std::string& lab, const std::string& view, Shaders which,
+                          const sandbox::RenderSettings& settings) {
+    static std::map<std::string, sandbox::Image> cache;
+    std::ostringstream key;
+    key << lab << "/" << view << "/" << int(which) << "/" << settings.width << "x" << settings.height << "/"
+        << settings.frames;
+    for (const auto& s : settings.sets) key << "/" << s;
+    if (auto it = cache.find(key.str()); it != cache.end()) return it->second;
+    useShaders(which);
+    std::unique_ptr<sandbox::Lab> instance = sandbox::makeLab(lab);
+    sandbox::Image image = sandbox::renderLabViews(*instance, glContext(), {view}, settings).front();
+    cache[key.str()] = image;
+    return image;
+}
+
+std::vector<ImageArtefact>& currentImages() {
+    static std::vector<ImageArtefact> images;
+    return images;
+}
+
+::testing::AssertionResult imagesMatch(const std::string& label, const sandbox::Image& expected,
+                                       const sandbox::Image& yours, const sandbox::CompareOptions& options) {
+    const sandbox::CompareResult r = sandbox::compareImages(expected, yours, options);
+    ImageArtefact a{label, imagePath(label, "expected"), imagePath(label, "yours"), imagePath(label, "diff")};
+    const std::string out = config().outDir.empty() ? harnessFolder() : config().outDir;
+    sandbox::writePng(out + "/" + a.expected, expected);
+    sandbox::writePng(out + "/" + a.yours, yours);
+    sandbox::writePng(out + "/" + a.diff, r.diff);
+    currentImages().push_back(a);
+    if (r.passed()) return ::testing::AssertionSuccess();
+    if (r.sizeMismatch) return ::testing::AssertionFailure() << label << ": " << r.message;
+    const double percent = 100.0 * r.badPixels / double(std::max(1, r.width * r.height));
+    return ::testing::AssertionFailure()
+           << label << ": " << r.badPixels << " pixels (" << std::fixed << std::setprecision(1) << percent
+           << "%) differ from the reference by more than " << options.channelTolerance
+           << "/255 (worst difference " << r.maxChannelDiff << "/255); see the Difference image in report.html";
+}
+
+std::string str(float v) {
+    std::ostringstream s;
+    s << std::setprecision(kMessageDigits) << v;
+    return s.str();
+}
+std::string str(const glm::vec3& v) { return "(" + str(v.x) + ", " + str(v.y) + ", " + str(v.z) + ")"; }
+std::string str(const glm::vec4& v) {
+    return "(" + str(v.x) + ", " + str(v.y) + ", " + str(v.z) + ", " + str(v.w) + ")";
+}
+bool finite(const glm::vec4& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
+}
+
+}  // namespace grading

@@ -1,0 +1,74 @@
+#pragma once
+// What graded tests use: the lab under test, the student's or the reference shaders, GLSL
+// functions evaluated on the GPU, lab views rendered in-process, and image comparison with
+// the Expected | Yours | Difference artefacts of the report.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "app/app.h"
+#include "image/compare.h"
+#include "image/image.h"
+
+namespace grading {
+
+struct Config {
+    int lab = 0;               // the lab under test
+    std::string submission;    // a folder mirroring the repository, or "" for the working tree
+    bool solution = false;     // grade the reference solutions themselves
+    std::string outDir;        // where images go
+};
+void setConfig(const Config& config);
+const Config& config();
+
+// The headless GL context of this process ($SANDBOX_GL, default egl), made on first use.
+sandbox::Context& glContext();
+
+enum class Shaders {
+    Student,    // the lab under test's student files from the submission (or working tree, or
+                // solutions with --solution); every other lab's student files from the solutions
+    Reference,  // every student file from shaders/solutions/
+};
+void useShaders(Shaders which);
+
+// ---- GLSL functions on the GPU ----
+// One case: up to four vec4 inputs, seen by the GLSL body as in0..in3.
+struct GpuCase {
+    std::array<glm::vec4, 4> in{};
+};
+// Compiles a harness fragment shader that #includes `includes` (root-relative, e.g.
+// "01_diffuse/diffuse.glsl") with the current useShaders() choice and runs `body` once per
+// case; body assigns the vec4 `result`, e.g.
+//   "result = vec4(lambertDiffuse(in0.xyz, in0.w, in1.w, in1.xyz, in2.xyz), 0.0);"
+// Results come back as RGBA32F. Throws sandbox::ShaderError when the student's file does
+// not compile (the message names the student's file and line).
+std::vector<glm::vec4> evaluateGlsl(const std::vector<std::string>& includes, const std::string& body,
+                                    const std::vector<GpuCase>& cases);
+
+// ---- whole views ----
+// One view of a lab rendered with the given shaders (cached per process).
+sandbox::Image renderView(const std::string& lab, const std::string& view, Shaders which,
+                          const sandbox::RenderSettings& settings = {});
+
+// Compares the student's image with the reference; writes the three images for the report
+// and fails with a message naming how many pixels differ and the worst one.
+::testing::AssertionResult imagesMatch(const std::string& label, const sandbox::Image& expected,
+                                       const sandbox::Image& yours, const sandbox::CompareOptions& options = {});
+
+// The images a test has written so far (for the listener).
+struct ImageArtefact {
+    std::string label, expected, yours, diff;  // relative to config().outDir
+};
+std::vector<ImageArtefact>& currentImages();
+
+// ---- messages ----
+std::string str(float v);
+std::string str(const glm::vec3& v);
+std::string str(const glm::vec4& v);
+bool finite(const glm::vec4& v);
+
+}  // namespace grading

@@ -1,0 +1,40 @@
+#include "registry.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace grading {
+namespace {
+std::vector<GradedTestInfo>& tests() {
+    static std::vector<GradedTestInfo> all;
+    return all;
+}
+constexpr const char* kSuitePrefix = "Lab";
+}  // namespace
+
+bool registerGradedTest(const char* suite, const char* name, int points) {
+    const std::string s = suite;
+    if (s.rfind(kSuitePrefix, 0) != 0 || s.size() <= 3)
+        throw std::logic_error("graded test suite '" + s + "' must be named LabNN");
+    tests().push_back({s, name, std::stoi(s.substr(3)), points});
+    return true;
+}
+
+const std::vector<GradedTestInfo>& gradedTests() { return tests(); }
+
+std::vector<GradedTestInfo> gradedTestsOfLab(int lab) {
+    std::vector<GradedTestInfo> result;
+    for (const auto& t : tests())
+        if (t.lab == lab) result.push_back(t);
+    return result;
+}
+
+std::vector<int> gradedLabs() {
+    std::vector<int> labs;
+    for (const auto& t : tests())
+        if (std::find(labs.begin(), labs.end(), t.lab) == labs.end()) labs.push_back(t.lab);
+    std::sort(labs.begin(), labs.end());
+    return labs;
+}
+
+}  // namespace grading
