@@ -37,11 +37,17 @@ sandbox_add_backend_tests(cli cli_tests 600)
 
 # The grader: the graded tests of every lab (graded/), the engine that runs them in child
 # processes and writes the results (grading/), and every lab, linked in to render in-process.
-file(GLOB grader_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/grading/*.cpp"
+# The result model and its writers are a library of their own, unit-tested without GL.
+add_library(grading_results STATIC grading/registry.cpp grading/results.cpp)
+target_include_directories(grading_results PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/grading")
+target_link_libraries(grading_results PUBLIC GTest::gtest)
+target_link_libraries(unit_tests PRIVATE grading_results)
+
+file(GLOB grader_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/grading/grader_main.cpp"
+                                           "${CMAKE_CURRENT_SOURCE_DIR}/grading/harness.cpp"
                                            "${CMAKE_CURRENT_SOURCE_DIR}/graded/*.cpp")
 add_executable(grader ${grader_sources})
-target_include_directories(grader PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/grading")
-target_link_libraries(grader PRIVATE sandbox_common GTest::gtest)
+target_link_libraries(grader PRIVATE grading_results sandbox_common GTest::gtest)
 foreach(lab IN LISTS lab_targets)
   target_link_libraries(grader PRIVATE lab_${lab})
 endforeach()

@@ -1,0 +1,91 @@
+// The grader's result model: the child->parent protocol survives any message, and the
+// writers give every lab's score and every failing test's message.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "results.h"
+
+using namespace grading;
+
+namespace {
+
+TestResult result(const std::string& suite, const std::string& name, int points, bool passed,
+                  const std::string& message = "") {
+    TestResult r;
+    r.test = {suite, name, std::stoi(suite.substr(3)), points};
+    r.passed = passed;
+    r.message = message;
+    return r;
+}
+
+std::vector<LabResult> sampleLabs() {
+    LabResult lab{1, "01_diffuse", {}};
+    lab.tests.push_back(result("Lab01", "CosineLaw", 10, true));
+    TestResult clamp = result("Lab01", "NoLightFromBehind", 15, false,
+                              "max(0, n·l) missing:\n\tgot -0.5 \"below\" <zero> & \\ more");
+    clamp.images.push_back({"shaded", "images/a.expected.png", "images/a.yours.png", "images/a.diff.png"});
+    lab.tests.push_back(clamp);
+    return {lab};
+}
+
+}  // namespace
+
+TEST(GradingProtocol, RoundTripsMessagesWithTabsNewlinesAndBackslashes) {
+    const auto labs = sampleLabs();
+    std::string text = startLine(labs[0].tests[0].test) + endLine(labs[0].tests[0]) +
+                       startLine(labs[0].tests[1].test) + endLine(labs[0].tests[1]);
+    const ChildReport report = parseChildReport(text);
+    ASSERT_EQ(report.started.size(), 2u);
+    EXPECT_EQ(report.started[1], "Lab01.NoLightFromBehind");
+    ASSERT_EQ(report.finished.size(), 2u);
+    EXPECT_TRUE(report.finished[0].passed);
+    EXPECT_FALSE(report.finished[1].passed);
+    EXPECT_EQ(report.finished[1].message, labs[0].tests[1].message);
+    ASSERT_EQ(report.finished[1].images.size(), 1u);
+    EXPECT_EQ(report.finished[1].images[0].diff, "images/a.diff.png");
+}
+
+TEST(GradingProtocol, AStartWithoutEndIsTheTestThatDied) {
+    const auto labs = sampleLabs();
+    const ChildReport report =
+        parseChildReport(startLine(labs[0].tests[0].test) + endLine(labs[0].tests[0]) + startLine(labs[0].tests[1].test));
+    ASSERT_EQ(report.started.size(), 2u);
+    EXPECT_EQ(report.finished.size(), 1u);
+}
+
+TEST(GradingResults, ScoresAreSummedPerLab) {
+    const auto labs = sampleLabs();
+    EXPECT_EQ(labs[0].score(), 10);
+    EXPECT_EQ(labs[0].maxScore(), 25);
+}
+
+TEST(GradingResults, GradescopeJsonHasScoresAndEscapedMessages) {
+    const std::string json = gradescopeJson(sampleLabs(), 1.5);
+    EXPECT_NE(json.find("\"score\": 10,"), std::string::npos) << json;
+    EXPECT_NE(json.find("\"max_score\": 25,"), std::string::npos);
+    EXPECT_NE(json.find("\"status\": \"failed\""), std::string::npos);
+    EXPECT_NE(json.find("\\n\\tgot -0.5 \\\"below\\\" <zero> & \\\\ more"), std::string::npos) << json;
+    EXPECT_EQ(json.find('\t'), std::string::npos) << "raw tabs are not valid inside JSON strings";
+}
+
+TEST(GradingResults, JunitAndHtmlEscapeAndShowTheImages) {
+    const std::string xml = junitXml(sampleLabs());
+    EXPECT_NE(xml.find("failures=\"1\""), std::string::npos);
+    EXPECT_NE(xml.find("&lt;zero&gt; &amp;"), std::string::npos);
+    EXPECT_EQ(xml.find("<zero>"), std::string::npos);
+    const std::string html = htmlReport(sampleLabs());
+    for (const char* s : {"images/a.expected.png", "images/a.yours.png", "images/a.diff.png", "Expected", "Yours",
+                          "Difference", "10 / 25"})
+        EXPECT_NE(html.find(s), std::string::npos) << s;
+}
+
+TEST(GradingResults, TableShowsEveryTestOrOnlyFailuresWhenBrief) {
+    std::ostringstream full, brief;
+    printTable(full, sampleLabs(), false);
+    printTable(brief, sampleLabs(), true);
+    EXPECT_NE(full.str().find("CosineLaw"), std::string::npos);
+    EXPECT_EQ(brief.str().find("CosineLaw"), std::string::npos);
+    EXPECT_NE(brief.str().find("NoLightFromBehind"), std::string::npos);
+    EXPECT_NE(brief.str().find("10/25"), std::string::npos);
+}
