@@ -97,12 +97,18 @@ FramebufferName makeFramebufferName() {
 
 // glReadPixels of the whole target, bottom row first. Rows of 4-byte pixels or floats
 // are always 4-byte aligned, so the default GL_PACK_ALIGNMENT of 4 is right.
+// Straight into the caller's storage: a fresh image-sized buffer per read costs page faults.
+template <typename T>
+void readPixels(GLuint framebuffer, int width, int height, GLenum format, GLenum type, T* out) {
+    ScopedFramebufferBinding binding(GL_READ_FRAMEBUFFER, framebuffer);
+    glReadPixels(0, 0, width, height, format, type, out);
+}
+
 template <typename T>
 std::vector<T> readPixels(GLuint framebuffer, int width, int height, GLenum format, GLenum type,
                           int valuesPerPixel) {
     std::vector<T> values(static_cast<std::size_t>(width) * height * valuesPerPixel);
-    ScopedFramebufferBinding binding(GL_READ_FRAMEBUFFER, framebuffer);
-    glReadPixels(0, 0, width, height, format, type, values.data());
+    readPixels(framebuffer, width, height, format, type, values.data());
     return values;
 }
 
@@ -163,21 +169,19 @@ void Framebuffer::bindDefault(int w, int h) { bindWithViewport(0, w, h); }
 
 Image Framebuffer::readColor() const {
     Image image(width_, height_);
-    image.pixels = readPixels<std::uint8_t>(framebuffer_.get(), width_, height_, GL_RGBA,
-                                            GL_UNSIGNED_BYTE, Image::kChannels);
+    readPixels(framebuffer_.get(), width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
     return image;
 }
 
 Image Framebuffer::readDefault(int width, int height) {
     Image image(width, height);
-    image.pixels = readPixels<std::uint8_t>(0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, Image::kChannels);
+    readPixels(0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
     return image;
 }
 
 ImageF Framebuffer::readColorFloat() const {
     ImageF image(width_, height_);
-    image.pixels = readPixels<float>(framebuffer_.get(), width_, height_, GL_RGBA, GL_FLOAT,
-                                     ImageF::kChannels);
+    readPixels(framebuffer_.get(), width_, height_, GL_RGBA, GL_FLOAT, image.pixels.data());
     return image;
 }
 

@@ -36,12 +36,14 @@ void writePng(const std::string& path, const Image& image) {
                             "': " + error.message());
     }
 
-    // PNG stores the top row first; our row 0 is the bottom one.
-    const Image topDown = flippedVertically(image);
+    // PNG stores the top row first; our row 0 is the bottom one. stb flips as it writes,
+    // which spares a copy of the image.
     const int rowBytes = image.width * Image::kChannels;
-    if (!stbi_write_png(path.c_str(), image.width, image.height, Image::kChannels,
-                        topDown.pixels.data(), rowBytes))
-        throw FileError("cannot write PNG '" + path + "'");
+    stbi_flip_vertically_on_write(1);
+    const int written =
+        stbi_write_png(path.c_str(), image.width, image.height, Image::kChannels, image.pixels.data(), rowBytes);
+    stbi_flip_vertically_on_write(0);
+    if (!written) throw FileError("cannot write PNG '" + path + "'");
 }
 
 Image readPng(const std::string& path) {

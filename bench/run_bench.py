@@ -1,0 +1,241 @@
+#!/usr/bin/env python3
+"""Lab 00 through the framework against bench/bare_hello (the same work in plain GL).
+
+    python3 bench/run_bench.py --build BUILD_DIR [--runs N]
+
+For each headless back-end it runs both programs with SANDBOX_TIMINGS=1 and no DISPLAY:
+the default headless run (512x512, 1 frame, 3 views; wall time measured here), then
+--frames 60 at 512x512 and at 1280x720. Framework and bare runs alternate so that drift hits
+both. It prints medians and the ratios framework/bare next to the goals, and the largest
+channel difference between the two programs' PNGs. Exit 0 unless a program fails to run.
+"""
+import argparse
+import os
+import re
+import resource
+import statistics
+import struct
+import subprocess
+import sys
+import tempfile
+import time
+import zlib
+
+BACKENDS = ("osmesa", "egl")
+VIEWS = ("color", "no_depth", "depth")
+SCENARIOS = {  # name -> extra arguments
+    "default": [],
+    "512": ["--size", "512x512", "--frames", "60"],
+    "720p": ["--size", "1280x720", "--frames", "60"],
+}
+TIMING_LINE = re.compile(r"^timing (\w+) ([-+0-9.eE]+)\s*$")
+TIMINGS = ("context_ms", "setup_ms", "frame_ms", "total_ms")
+TIMEOUT_S = 300
+# (label, scenario, timing name or "wall", goal for framework/bare or None)
+ROWS = (
+    ("context creation ms", "default", "context_ms", None),
+    ("setup (compile+link) ms", "default", "setup_ms", None),
+    ("ms/frame 512x512", "512", "frame_ms", 1.05),
+    ("ms/frame 1280x720", "720p", "frame_ms", 1.05),
+    ("whole run, wall ms", "default", "wall", 1.2),
+    ("  in-process total_ms", "default", "total_ms", None),
+    ("  CPU user+sys ms", "default", "cpu", None),
+)
+
+
+class RunFailed(Exception):
+    pass
+
+
+def run_once(command, env):
+    """Runs one program; returns (wall ms, {timing: ms}, other stderr lines). The timings also
+    get "cpu": the process's user + system CPU time (all threads), which another job on the
+    machine disturbs less than wall time."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    start = time.perf_counter()
+    try:
+        done = subprocess.run(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              text=True, timeout=TIMEOUT_S)
+    except (OSError, subprocess.TimeoutExpired) as error:
+        raise RunFailed(f"{' '.join(command)}: {error}")
+    wall = (time.perf_counter() - start) * 1000.0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime) * 1000.0
+    if done.returncode != 0:
+        raise RunFailed(f"{' '.join(command)} exited with {done.returncode}:\n{done.stderr.rstrip()}")
+    timings, other = {}, []
+    for line in done.stderr.splitlines():
+        match = TIMING_LINE.match(line)
+        if match:
+            timings[match.group(1)] = float(match.group(2))
+        elif line.strip():
+            other.append(line)
+    missing = [t for t in TIMINGS if t not in timings]
+    if missing:
+        raise RunFailed(f"{' '.join(command)} printed no timing line for {', '.join(missing)} "
+                        f"(is SANDBOX_TIMINGS=1 supported?); stderr:\n{done.stderr.rstrip()}")
+    timings["cpu"] = cpu
+    return wall, timings, other
+
+
+def read_png(path):
+    """(width, height, RGBA bytes top row first) of an 8-bit RGBA, non-interlaced PNG."""
+    with open(path, "rb") as f:
+        data = f.read()
+    if data[:8] != b"\x89PNG\r\n\x1a\n":
+        raise ValueError(f"{path}: not a PNG file")
+    pos, idat, header = 8, [], None
+    while pos < len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        pos += 12 + length
+        if kind == b"IHDR":
+            header = struct.unpack(">IIBBBBB", body)
+        elif kind == b"IDAT":
+            idat.append(body)
+        elif kind == b"IEND":
+            break
+    width, height, depth, colour_type, _, _, interlace = header
+    if (depth, colour_type, interlace) != (8, 6, 0):
+        raise ValueError(f"{path}: only 8-bit RGBA non-interlaced PNGs are read here")
+    raw = zlib.decompress(b"".join(idat))
+    stride, bpp = width * 4, 4
+    out, prev = bytearray(), bytearray(stride)
+    for y in range(height):
+        kind = raw[y * (stride + 1)]
+        row = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        if kind == 1:
+            for i in range(bpp, stride):
+                row[i] = (row[i] + row[i - bpp]) & 255
+        elif kind == 2:
+            row = bytearray((a + b) & 255 for a, b in zip(row, prev))
+        elif kind == 3:
+            for i in range(stride):
+                left = row[i - bpp] if i >= bpp else 0
+                row[i] = (row[i] + ((left + prev[i]) >> 1)) & 255
+        elif kind == 4:
+            for i in range(stride):
+                a = row[i - bpp] if i >= bpp else 0
+                b, c = prev[i], (prev[i - bpp] if i >= bpp else 0)
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                row[i] = (row[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        out += row
+        prev = row
+    return width, height, bytes(out)
+
+
+def max_difference(path_a, path_b):
+    wa, ha, a = read_png(path_a)
+    wb, hb, b = read_png(path_b)
+    if (wa, ha) != (wb, hb):
+        return f"sizes differ ({wa}x{ha} vs {wb}x{hb})"
+    return max(abs(x - y) for x, y in zip(a, b)) if a != b else 0
+
+
+def median(values):
+    return statistics.median(values) if values else float("nan")
+
+
+def bench_backend(backend, programs, runs, env, scratch):
+    """{(program, scenario): [(wall, timings), ...]} for one back-end."""
+    def command(program, scenario):
+        out_dir = os.path.join(scratch, backend, program, scenario)
+        os.makedirs(out_dir, exist_ok=True)
+        return programs[program] + ["--gl", backend, "--out-dir", out_dir] + SCENARIOS[scenario]
+
+    # Warm-up (page cache, shader cache, CPU frequency); its PNGs are compared below.
+    for program in programs:
+        _, _, other = run_once(command(program, "default"), env)
+        for line in other:
+            print(f"  note: {program} ({backend}) printed: {line}")
+    results = {(p, s): [] for p in programs for s in SCENARIOS}
+    names = list(programs)
+    for run in range(runs):
+        order = names if run % 2 == 0 else names[::-1]  # framework first, then bare first, ...
+        for scenario in SCENARIOS:
+            for program in order:
+                wall, timings, _ = run_once(command(program, scenario), env)
+                results[(program, scenario)].append((wall, timings))
+        print(f"  {backend}: run {run + 1}/{runs} done", file=sys.stderr, flush=True)
+
+    differences = {}
+    for view in VIEWS:
+        a = os.path.join(scratch, backend, "framework", "default", view + ".png")
+        b = os.path.join(scratch, backend, "bare", "default", view + ".png")
+        try:
+            differences[view] = max_difference(a, b)
+        except (OSError, ValueError, TypeError) as error:
+            differences[view] = f"not compared ({error})"
+    return results, differences
+
+
+def report(backend, results, differences, runs):
+    def values(program, scenario, name):
+        samples = results[(program, scenario)]
+        return [wall if name == "wall" else timings[name] for wall, timings in samples]
+
+    print(f"\n== {backend}: medians of {runs} runs (ms; min-max in brackets) ==")
+    header = f"{'':26} {'framework':>24} {'bare':>24} {'fw/bare':>8}  goal"
+    print(header)
+    print("-" * len(header))
+    for label, scenario, name, goal in ROWS:
+        fw, bare = values("framework", scenario, name), values("bare", scenario, name)
+        mf, mb = median(fw), median(bare)
+        ratio = mf / mb if mb > 0 else float("nan")
+        def cell(v, m):
+            digits = 2 if max(v) < 10 else 1
+            return f"{m:8.{digits}f} [{min(v):.{digits}f}-{max(v):.{digits}f}]"
+        verdict = ""
+        if goal is not None:
+            verdict = f"<= {goal:.2f} " + ("met" if ratio <= goal else "MISSED")
+        print(f"{label:26} {cell(fw, mf):>24} {cell(bare, mb):>24} {ratio:8.2f}  {verdict}")
+    shown = ", ".join(f"{view} {diff}" for view, diff in differences.items())
+    print(f"PNG max channel difference framework vs bare (default run, 0..255): {shown}")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--build", required=True, help="the CMake build folder")
+    parser.add_argument("--runs", type=int, default=9, help="measured runs per case (default 9)")
+    args = parser.parse_args()
+    if args.runs < 1:
+        parser.error("--runs must be at least 1")
+
+    build = os.path.abspath(args.build)
+    # The lab programs live in BUILD/bin (cmake/Lab.cmake); BUILD/labs/00_hello in older trees.
+    lab = next((p for p in (os.path.join(build, "bin", "00_hello"), os.path.join(build, "labs", "00_hello"))
+                if os.path.isfile(p)), os.path.join(build, "bin", "00_hello"))
+    programs = {
+        "framework": [lab, "--headless"],
+        "bare": [os.path.join(build, "bench", "bare_hello")],
+    }
+    for cmd in programs.values():
+        if not os.access(cmd[0], os.X_OK):
+            print(f"run_bench: {cmd[0]} is missing; build it first "
+                  f"(cmake --build {args.build} --target 00_hello bare_hello)", file=sys.stderr)
+            return 1
+
+    env = dict(os.environ, SANDBOX_TIMINGS="1")
+    for var in ("DISPLAY", "WAYLAND_DISPLAY"):
+        env.pop(var, None)
+
+    print(f"lab 00: framework ({programs['framework'][0]}) vs bare ({programs['bare'][0]})")
+    print("cases: default headless run (512x512, 1 frame x 3 views); "
+          "--frames 60 at 512x512 and 1280x720 (frame_ms: median frame, ended by glFinish)")
+    print("load average at start: %.2f %.2f %.2f (on %d CPUs; a busy machine makes the numbers noisy)"
+          % (os.getloadavg() + (os.cpu_count() or 0,)))
+    try:
+        with tempfile.TemporaryDirectory(prefix="sandbox-bench-") as scratch:
+            for backend in BACKENDS:
+                results, differences = bench_backend(backend, programs, args.runs, env, scratch)
+                report(backend, results, differences, args.runs)
+    except RunFailed as error:
+        print(f"run_bench: {error}", file=sys.stderr)
+        return 1
+    print("\nload average at the end: %.2f %.2f %.2f" % os.getloadavg())
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
