@@ -5,7 +5,8 @@
 function(sandbox_add_lab name)
   add_library(lab_${name} OBJECT ${ARGN})
   target_link_libraries(lab_${name} PUBLIC sandbox_common)
-  target_include_directories(lab_${name} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  # Private: every lab has a scene.h; others include it as "NN_name/scene.h" from labs/.
+  target_include_directories(lab_${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_options(lab_${name} PRIVATE -Wall -Wextra)
   add_executable(${name} "${PROJECT_SOURCE_DIR}/labs/lab_main.cpp")
   target_link_libraries(${name} PRIVATE lab_${name})

@@ -9,7 +9,7 @@
 
 #include "image/image.h"
 #include "lab_runner.h"
-#include "scene.h"
+#include "00_hello/scene.h"
 
 using namespace sandbox;
 using sandbox::testing::runLabProcess;

@@ -1,0 +1,39 @@
+#include "scene/panels.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "gl/gl.h"
+
+namespace sandbox::scene {
+
+Panel panelAt(const PanelLayout& layout, int screenWidth, int screenHeight, int index) {
+    if (layout.columns < 1 || layout.rows < 1 || index < 0 || index >= layout.count())
+        throw std::invalid_argument("panelAt: no panel " + std::to_string(index) + " in a " +
+                                    std::to_string(layout.columns) + "x" + std::to_string(layout.rows) + " layout");
+    const int column = index % layout.columns;
+    const int rowFromBottom = layout.rows - 1 - index / layout.columns;
+    Panel p;
+    p.x = column * screenWidth / layout.columns;
+    p.y = rowFromBottom * screenHeight / layout.rows;
+    p.width = (column + 1) * screenWidth / layout.columns - p.x;
+    p.height = (rowFromBottom + 1) * screenHeight / layout.rows - p.y;
+    return p;
+}
+
+void forEachPanel(const PanelLayout& layout, int screenWidth, int screenHeight, const glm::vec3& clear,
+                  const std::function<void(int index, const Panel& panel)>& draw) {
+    glEnable(GL_SCISSOR_TEST);
+    glClearColor(clear.r, clear.g, clear.b, 1.0f);
+    for (int i = 0; i < layout.count(); ++i) {
+        const Panel p = panelAt(layout, screenWidth, screenHeight, i);
+        glViewport(p.x, p.y, p.width, p.height);
+        glScissor(p.x, p.y, p.width, p.height);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        draw(i, p);
+    }
+    glDisable(GL_SCISSOR_TEST);
+    glViewport(0, 0, screenWidth, screenHeight);
+}
+
+}  // namespace sandbox::scene

@@ -1,0 +1,39 @@
+#include "scene/shading_lab.h"
+
+#include <map>
+
+#include "gl/gl.h"
+#include "scene/sphere_scene.h"
+
+namespace sandbox::scene {
+
+ShadingLab::ShadingLab(ShadingStage stage, std::string fragmentShader)
+    : stage_(stage), fragmentShader_(std::move(fragmentShader)) {}
+
+OrbitCamera ShadingLab::defaultCamera(const std::string&) const { return sphereCamera(); }
+
+void ShadingLab::declareParams(Params& params) {
+    declareShadingParams(params, stage_, kDefaultLighting);
+    declareLabParams(params);
+}
+
+void ShadingLab::setup(App& app) {
+    lit_ = &app.loadProgram(kWorldVertexShader, fragmentShader_);
+    meshes_ = std::make_unique<ShapeMeshes>();
+    std::map<std::string, OrbitCamera> cameras;
+    for (const View& view : views()) cameras.emplace(view.name, defaultCamera(view.name));
+    cameras_.reset(std::move(cameras));
+    setupLab(app);
+}
+
+void ShadingLab::render(App& app, const View& view) {
+    const OrbitCamera& camera = cameras_.select(app, view.name);
+    glEnable(GL_DEPTH_TEST);
+    draw(app, view, camera, shadingFromParams(app.params(), stage_, kDefaultLighting));
+}
+
+LitDraw ShadingLab::lit(const OrbitCamera& camera, const Panel& panel, const Lighting& lighting) const {
+    return {*lit_, *meshes_, camera, panel.aspect(), lighting};
+}
+
+}  // namespace sandbox::scene

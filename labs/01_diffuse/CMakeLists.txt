@@ -1,0 +1,1 @@
+sandbox_add_lab(01_diffuse main.cpp)

@@ -1,0 +1,1 @@
+sandbox_add_lab(02_specular main.cpp)

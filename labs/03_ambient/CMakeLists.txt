@@ -1,0 +1,1 @@
+sandbox_add_lab(03_ambient main.cpp)
