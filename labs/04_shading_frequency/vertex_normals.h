@@ -1,0 +1,21 @@
+#pragma once
+// Lab 04's C++ task: vertex normals for a mesh that has none (着色频率 Shading frequencies,
+// "怎么求每个顶点的法向量?"). Positions are in object space; normals come back in the same space.
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+// The lecture's "simple scheme": N_v = sum_i N_i / || sum_i N_i || over the faces i around the
+// vertex, N_i the unit normal of face i (counter-clockwise seen from outside).
+//   positions: one per vertex; indices: three per triangle, each < positions.size().
+// Returns one unit normal per vertex. A degenerate (zero-area) face has no normal and adds
+// nothing; a vertex that no face uses, or whose face normals cancel out, gets (0, 0, 0).
+// Never NaN.
+std::vector<glm::vec3> computeVertexNormals(const std::vector<glm::vec3>& positions,
+                                            const std::vector<std::uint32_t>& indices);
+
+// The reference solution (labs/solutions/04_shading_frequency/vertex_normals.cpp, compiled
+// under this name), for --solution and for the grader.
+std::vector<glm::vec3> referenceComputeVertexNormals(const std::vector<glm::vec3>& positions,
+                                                     const std::vector<std::uint32_t>& indices);
