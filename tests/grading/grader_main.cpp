@@ -118,14 +118,22 @@ private:
     static GradedTestInfo infoOf(const ::testing::TestInfo& info) {
         return {info.test_suite_name(), info.name(), 0, 0};
     }
-    // An exception thrown in a test (a shader that does not compile) reads as its message.
+    // The student reads the feedback, not GoogleTest's wrapping of it: an exception thrown in
+    // a test (a shader that does not compile) reads as its message, EXPECT_TRUE of an
+    // AssertionResult as the result's message, ADD_FAILURE() without its "Failed".
     static std::string cleanMessage(std::string s) {
         const std::string prefix = "C++ exception with description \"", suffix = "\" thrown in the test body.";
         if (s.rfind(prefix, 0) == 0 && s.size() > prefix.size() + suffix.size() &&
             s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0)
             s = s.substr(prefix.size(), s.size() - prefix.size() - suffix.size());
-        while (!s.empty() && s.back() == '\n') s.pop_back();
-        return s;
+        const std::string valueOf = "Value of: ", actual = "\n  Actual: false (", expected = ")\nExpected: true";
+        const size_t open = s.find(actual), close = s.rfind(expected);
+        if (s.rfind(valueOf, 0) == 0 && open != std::string::npos && close != std::string::npos && close > open)
+            s = s.substr(open + actual.size(), close - open - actual.size()) + s.substr(close + expected.size());
+        const std::string failed = "Failed\n";  // ADD_FAILURE() and FAIL()
+        if (s.rfind(failed, 0) == 0) s.erase(0, failed.size());
+        const size_t first = s.find_first_not_of('\n'), last = s.find_last_not_of('\n');
+        return first == std::string::npos ? "" : s.substr(first, last - first + 1);
     }
     void write(const std::string& line) {
         if (!file_) return;

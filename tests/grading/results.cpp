@@ -139,12 +139,15 @@ void printTable(std::ostream& out, const std::vector<LabResult>& labs, bool brie
         out << "\n" << lab.labName << "  " << lab.score() << "/" << lab.maxScore() << "\n";
         for (const TestResult& t : lab.tests) {
             if (brief && t.passed) continue;
-            std::string message = firstLine(t.message);
-            if (message.size() > kTableMessageWidth) message = message.substr(0, kTableMessageWidth - 3) + "...";
             out << "  " << (t.passed ? "PASS" : "FAIL") << "  " << std::setw(3) << t.score() << "/" << std::left
-                << std::setw(3) << t.test.points << std::right << "  " << t.test.name;
-            if (!message.empty()) out << "\n          " << message;
-            out << "\n";
+                << std::setw(3) << t.test.points << std::right << "  " << t.test.name << "\n";
+            // The instructor's table shows one line per failure; a student's check shows it all.
+            std::istringstream lines(t.message);
+            for (std::string line; std::getline(lines, line);) {
+                if (!brief && line.size() > kTableMessageWidth) line = line.substr(0, kTableMessageWidth - 3) + "...";
+                out << "          " << line << "\n";
+                if (!brief) break;
+            }
         }
         total += lab.score();
         totalMax += lab.maxScore();
