@@ -11,6 +11,7 @@
 
 #include "app/lab_registry.h"
 #include "context/context.h"
+#include "core/error.h"
 #include "core/paths.h"
 #include "framebuffer/framebuffer.h"
 #include "gl/gl.h"
@@ -68,6 +69,19 @@ std::string imagePath(const std::string& label, const char* kind) {
     return "images/" + name;
 }
 
+// The harness is ours: a compile error names only the student's files and lines.
+sandbox::Program compileHarness(const std::string& base) {
+    try {
+        return sandbox::Program::fromFiles(base + ".vert", base + ".frag");
+    } catch (const sandbox::ShaderError& e) {
+        std::istringstream lines(e.what());
+        std::string message = "your shader does not compile:";
+        for (std::string line; std::getline(lines, line);)
+            if (line.find(harnessFolder()) == std::string::npos) message += "\n" + line;
+        throw sandbox::ShaderError(message);
+    }
+}
+
 }  // namespace
 
 void setConfig(const Config& config) { mutableConfig() = config; }
@@ -121,7 +135,7 @@ std::vector<glm::vec4> evaluateGlsl(const std::vector<std::string>& includes, co
     const std::string base = harnessFolder() + "/harness" + std::to_string(harnessCount++);
     writeText(base + ".vert", vert);
     writeText(base + ".frag", frag.str());
-    sandbox::Program program = sandbox::Program::fromFiles(base + ".vert", base + ".frag");
+    sandbox::Program program = compileHarness(base);
 
     GLuint textures[kInputs];
     for (int i = 0; i < kInputs; ++i) textures[i] = uploadInputs(cases, i, width, height);
