@@ -1,5 +1,6 @@
 #include "results.h"
 
+#include <algorithm>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -77,6 +78,14 @@ std::string xmlEscape(const std::string& s) {
     return out;
 }
 
+// At most `bytes` bytes, never cutting a UTF-8 character (the messages hold Chinese terms).
+std::string truncateUtf8(const std::string& s, size_t bytes) {
+    constexpr unsigned char kContinuationMask = 0xC0, kContinuation = 0x80;
+    size_t n = std::min(bytes, s.size());
+    while (n > 0 && n < s.size() && (static_cast<unsigned char>(s[n]) & kContinuationMask) == kContinuation) --n;
+    return s.substr(0, n);
+}
+
 std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); }
 
 std::string testTitle(const LabResult& lab, const TestResult& t) { return lab.labName + ": " + t.test.name; }
@@ -144,7 +153,7 @@ void printTable(std::ostream& out, const std::vector<LabResult>& labs, bool brie
             // The instructor's table shows one line per failure; a student's check shows it all.
             std::istringstream lines(t.message);
             for (std::string line; std::getline(lines, line);) {
-                if (!brief && line.size() > kTableMessageWidth) line = line.substr(0, kTableMessageWidth - 3) + "...";
+                if (!brief && line.size() > kTableMessageWidth) line = truncateUtf8(line, kTableMessageWidth - 3) + "...";
                 out << "          " << line << "\n";
                 if (!brief) break;
             }

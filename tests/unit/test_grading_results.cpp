@@ -89,3 +89,19 @@ TEST(GradingResults, TableShowsEveryTestOrOnlyFailuresWhenBrief) {
     EXPECT_NE(brief.str().find("NoLightFromBehind"), std::string::npos);
     EXPECT_NE(brief.str().find("10/25"), std::string::npos);
 }
+
+TEST(GradingResults, TableNeverCutsAUtf8Character) {
+    LabResult lab{1, "01_diffuse", {}};
+    // Each 朗 is three bytes: a byte-count cut would leave half a character.
+    std::string longChinese;
+    for (int i = 0; i < 40; ++i) longChinese += "朗";
+    lab.tests.push_back(result("Lab01", "CosineLaw", 10, false, longChinese));
+    std::ostringstream out;
+    printTable(out, {lab}, false);
+    const std::string text = out.str();
+    const size_t start = text.find("朗");
+    ASSERT_NE(start, std::string::npos);
+    const size_t end = text.find("...", start);
+    ASSERT_NE(end, std::string::npos) << "a long message is shortened";
+    EXPECT_EQ((end - start) % 3, 0u) << "only whole three-byte characters before the ellipsis";
+}
