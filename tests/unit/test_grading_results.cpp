@@ -95,7 +95,8 @@ TEST(GradingResults, TableNeverCutsAUtf8Character) {
     // Each 朗 is three bytes: a byte-count cut would leave half a character.
     std::string longChinese;
     for (int i = 0; i < 40; ++i) longChinese += "朗";
-    lab.tests.push_back(result("Lab01", "CosineLaw", 10, false, longChinese));
+    // One ASCII letter first, so that the width limit falls inside a character.
+    lab.tests.push_back(result("Lab01", "CosineLaw", 10, false, "x" + longChinese));
     std::ostringstream out;
     printTable(out, {lab}, false);
     const std::string text = out.str();
