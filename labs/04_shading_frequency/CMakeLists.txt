@@ -1,0 +1,1 @@
+sandbox_add_lab(04_shading_frequency main.cpp STUDENT_CPP vertex_normals.cpp SOLUTION_RENAMES computeVertexNormals=referenceComputeVertexNormals)
