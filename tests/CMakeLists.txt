@@ -45,8 +45,24 @@ target_link_libraries(unit_tests PRIVATE grading_results)
 
 file(GLOB grader_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/grading/grader_main.cpp"
                                            "${CMAKE_CURRENT_SOURCE_DIR}/grading/harness.cpp"
+                                           "${CMAKE_CURRENT_SOURCE_DIR}/grading/student_cpp.cpp"
                                            "${CMAKE_CURRENT_SOURCE_DIR}/graded/*.cpp")
+# graded/probes/ holds the mains the grader builds with a student's C++ at grading time
+# (grading/student_cpp.h); they are never part of the grader itself.
+list(FILTER grader_sources EXCLUDE REGEX "/graded/probes/")
 add_executable(grader ${grader_sources})
+# The compiler and glm the grader builds a student's C++ with: the project's own. glm's
+# directories that the compiler searches anyway are left out (-isystem /usr/include breaks
+# the C++ library's #include_next).
+get_target_property(grader_glm_includes glm::glm INTERFACE_INCLUDE_DIRECTORIES)
+if(NOT grader_glm_includes)
+  set(grader_glm_includes "")
+endif()
+list(REMOVE_ITEM grader_glm_includes ${CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES})
+list(JOIN grader_glm_includes "|" grader_glm_includes)  # a ';' would split the definition
+target_compile_definitions(grader PRIVATE
+  SANDBOX_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
+  SANDBOX_GLM_INCLUDE_DIRS="${grader_glm_includes}")
 target_link_libraries(grader PRIVATE grading_results sandbox_common GTest::gtest)
 target_include_directories(grader PRIVATE "${CMAKE_SOURCE_DIR}/labs")
 foreach(lab IN LISTS lab_targets)

@@ -9,11 +9,21 @@ shaders/NN_lab/... or labs/NN_lab/... files replace the student's) and holds exp
     test: Lab01.NoLightFromBehind
     message: max(0, n·l)
 (one or more test/message pairs; every named test must fail and its output contain the text).
+Optional lines:
+    passes: Lab04.RandomMeshes      that test must still pass (a crash or a hang in one test
+                                    must not cost the others)
+    args: --test-timeout 3          more arguments for the grader (a hang must not take 30 s)
+    other_labs: full marks          also grade this mistake as the one wrong file of a whole
+                                    submission, every other student file the reference solution,
+                                    with every lab: every other lab must get full marks (a
+                                    mistake costs points once, in its own lab)
 """
 import argparse
 import json
 import os
 import re
+import shlex
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -79,6 +89,72 @@ def read_expectations(path):
     return pairs
 
 
+def read_options(path):
+    passes, extra, other_labs = [], [], False
+    with open(path, encoding="utf-8") as f:
+        for line in f:
+            key, _, value = line.strip().partition(":")
+            if key == "passes":
+                passes.append(value.strip())
+            elif key == "args":
+                extra += shlex.split(value)
+            elif key == "other_labs":
+                other_labs = True
+    return passes, extra, other_labs
+
+
+def test_key(name):
+    """"Lab04.RandomMeshes" and results.json's number "4.RandomMeshes" -> (4, "RandomMeshes")."""
+    lab, _, test = name.partition(".")
+    return int(lab.removeprefix("Lab")), test
+
+
+def check_mistake(where, results, expect):
+    tests = {test_key(t["number"]): t for t in results["tests"]}
+    for test, message in read_expectations(expect):
+        t = tests.get(test_key(test))
+        if t is None:
+            fail(f"{where}: expect.txt names {test}, which the grader does not have")
+        elif t["status"] == "passed":
+            fail(f"{where}: {test} passed, but it must catch this mistake")
+        elif message not in t["output"]:
+            fail(f"{where}: {test} failed, but its message does not say '{message}': {t['output']}")
+        else:
+            print(f"caught {where} by {test}")
+    for test in read_options(expect)[0]:
+        t = tests.get(test_key(test))
+        if t is None:
+            fail(f"{where}: expect.txt names {test}, which the grader does not have")
+        elif t["status"] != "passed":
+            fail(f"{where}: {test} must still pass with this mistake: {t['output']}")
+        else:
+            print(f"{where}: {test} still passes")
+
+
+def whole_submission(root, mistake, into):
+    """Every student file from the reference solutions, then the mistake's files over them."""
+    shutil.copytree(os.path.join(root, "shaders", "solutions"), os.path.join(into, "shaders"))
+    solutions = os.path.join(root, "labs", "solutions")
+    for lab in os.listdir(solutions):
+        shutil.copytree(os.path.join(solutions, lab), os.path.join(into, "labs", lab))
+    shutil.copytree(mistake, into, dirs_exist_ok=True, ignore=shutil.ignore_patterns("expect.txt"))
+
+
+def check_other_labs(args, where, lab, folder, expect, extra, work):
+    submission = os.path.join(work, "submission")
+    whole_submission(args.root, folder, submission)
+    results = grade(args.grader, os.path.join(work, "grade"), "--submission", submission, *extra)
+    if not results:
+        return
+    check_mistake(where + " (whole submission)", results, expect)
+    labs = by_lab(results)
+    for other, (score, top) in sorted(labs.items()):
+        if other != lab and score != top:
+            fail(f"{where}: with it, {other} gets {score}/{top} instead of full marks")
+    others = [other for other in labs if other != lab]
+    print(f"{where}: every other lab at full marks ({', '.join(sorted(others)) or 'none graded'})")
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--grader", required=True)
@@ -115,21 +191,14 @@ def main():
             if not os.path.isfile(expect):
                 fail(f"{folder}: no expect.txt")
                 continue
+            _, extra, other_labs = read_options(expect)
             results = grade(args.grader, os.path.join(work, "mistakes", lab, name), "--submission", folder,
-                            "--lab", str(int(lab[:2])))
-            if not results:
-                continue
-            tests = {t["number"].split(".", 1)[1]: t for t in results["tests"]}
-            for test, message in read_expectations(expect):
-                t = tests.get(test.split(".", 1)[1])
-                if t is None:
-                    fail(f"{lab}/{name}: expect.txt names {test}, which the grader does not have")
-                elif t["status"] == "passed":
-                    fail(f"{lab}/{name}: {test} passed, but it must catch this mistake")
-                elif message not in t["output"]:
-                    fail(f"{lab}/{name}: {test} failed, but its message does not say '{message}': {t['output']}")
-                else:
-                    print(f"caught {lab}/{name} by {test}")
+                            "--lab", str(int(lab[:2])), *extra)
+            if results:
+                check_mistake(f"{lab}/{name}", results, expect)
+            if other_labs:
+                check_other_labs(args, f"{lab}/{name}", lab, folder, expect, extra,
+                                 os.path.join(work, "whole", lab, name))
 
     print(f"{len(failures)} failed" if failures else "grader checks passed")
     return 1 if failures else 0

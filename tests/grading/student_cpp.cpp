@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -203,16 +204,23 @@ StudentRun runStudentProgram(const StudentBuild& build, const std::string& input
     fs::remove(outputPath, ignored);
 
     const std::string endLine = std::string(probe::kProbeEndLine) + "\n";
+    const std::string threw = probe::kProbeThrewPrefix;
+    const std::string badInput = std::string(probe::kProbeBadInputLine) + "\n";
+    const bool ended = output.size() >= endLine.size() &&
+                       output.compare(output.size() - endLine.size(), endLine.size(), endLine) == 0;
     if (result.timedOut || !result.exited) {
         run.failure = result.describe(options.timeoutSeconds);
     } else if (result.exitCode == probe::kProbeExitThrew) {
-        const std::size_t at = output.rfind(probe::kProbeThrewPrefix);
-        std::string what = at == std::string::npos ? "" : output.substr(at + std::string(probe::kProbeThrewPrefix).size());
+        const std::size_t at = output.rfind(threw);
+        std::string what = at == std::string::npos ? "" : output.substr(at + threw.size());
         while (!what.empty() && what.back() == '\n') what.pop_back();
         run.failure = "threw an exception: " + what;
+    } else if (result.exitCode == probe::kProbeExitBadInput && output == badInput) {
+        throw std::logic_error("the grader's probe " + build.executable +
+                               " could not read its input (a bug of the grader)");
     } else if (result.exitCode != 0) {
         run.failure = "stopped the program (exit code " + std::to_string(result.exitCode) + ")";
-    } else if (output.size() < endLine.size() || output.compare(output.size() - endLine.size(), endLine.size(), endLine) != 0) {
+    } else if (!ended) {
         run.failure = "stopped the program before returning";
     } else {
         output.resize(output.size() - endLine.size());

@@ -63,7 +63,8 @@ struct StudentRun {
 // The time limit is what is left of the current graded test's time (the grader's
 // --test-timeout, seen as this process's alarm) less a margin, so that the test reports the
 // hang itself and the lab's other tests still run in this process; without an alarm,
-// kStudentRunSeconds.
+// kStudentRunSeconds. Throws std::logic_error only when the probe could not read its input
+// (a bug of the grader, not of the student).
 StudentRun runStudentProgram(const StudentBuild& build, const std::string& input);
 inline constexpr double kStudentRunSeconds = 30.0;
 
