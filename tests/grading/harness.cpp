@@ -50,13 +50,25 @@ GLuint uploadInputs(const std::vector<GpuCase>& cases, int which, int width, int
     return texture;
 }
 
+// This process's scratch folder for harness shaders, removed when the process exits.
+class ScratchFolder {
+public:
+    ScratchFolder() : path_(fs::temp_directory_path() / ("sandbox-grading-" + std::to_string(::getpid()))) {
+        fs::create_directories(path_);
+    }
+    ~ScratchFolder() {
+        std::error_code ignored;
+        fs::remove_all(path_, ignored);
+    }
+    std::string str() const { return path_.string(); }
+
+private:
+    fs::path path_;
+};
+
 std::string harnessFolder() {
-    static const std::string dir = [] {
-        const fs::path p = fs::temp_directory_path() / ("sandbox-grading-" + std::to_string(::getpid()));
-        fs::create_directories(p);
-        return p.string();
-    }();
-    return dir;
+    static const ScratchFolder folder;
+    return folder.str();
 }
 
 void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
