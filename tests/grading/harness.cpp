@@ -206,9 +206,11 @@ std::vector<ImageArtefact>& currentImages() {
     currentImages().push_back(a);
     if (r.passed()) return ::testing::AssertionSuccess();
     if (r.sizeMismatch) return ::testing::AssertionFailure() << label << ": " << r.message;
-    const double percent = 100.0 * r.badPixels / double(std::max(1, r.width * r.height));
+    // AssertionResult formats each insertion on its own, so a manipulator would not stick.
+    std::ostringstream percent;
+    percent << std::fixed << std::setprecision(1) << 100.0 * r.badPixels / double(std::max(1, r.width * r.height));
     return ::testing::AssertionFailure()
-           << label << ": " << r.badPixels << " pixels (" << std::fixed << std::setprecision(1) << percent
+           << label << ": " << r.badPixels << " pixels (" << percent.str()
            << "%) differ from the reference by more than " << options.channelTolerance
            << "/255 (worst difference " << r.maxChannelDiff << "/255); see the Difference image in report.html";
 }
