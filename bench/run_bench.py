@@ -194,6 +194,35 @@ def report(backend, results, differences, runs):
     print(f"PNG max channel difference framework vs bare (default run, 0..255): {shown}")
 
 
+GRADING_LABS = ("1", "2", "3")
+GRADING_GOAL_S = 10.0
+
+
+def bench_grading(build, runs, env, scratch):
+    """Grading labs 01-03 with the reference solutions, wall time per back-end (issue goal:
+    at most 10 s on this 2-core machine)."""
+    grader = os.path.join(build, "bin", "grader")
+    if not os.access(grader, os.X_OK):
+        print(f"\n(grading not measured: {grader} is missing)")
+        return
+    command = [grader, "--solution", "--out", os.path.join(scratch, "grade")]
+    for lab in GRADING_LABS:
+        command += ["--lab", lab]
+    print(f"\n== grading labs {', '.join(GRADING_LABS)} with the solutions: median of {runs} runs ==")
+    for backend in BACKENDS:
+        walls = []
+        for _ in range(runs):
+            start = time.perf_counter()
+            done = subprocess.run(command, env=dict(env, SANDBOX_GL=backend), stdout=subprocess.PIPE,
+                                  stderr=subprocess.PIPE, text=True, timeout=TIMEOUT_S)
+            if done.returncode != 0:
+                raise RunFailed(f"{' '.join(command)} exited with {done.returncode}:\n{done.stderr.rstrip()}")
+            walls.append(time.perf_counter() - start)
+        verdict = "met" if median(walls) <= GRADING_GOAL_S else "MISSED"
+        print(f"  {backend:7s} {median(walls):6.2f} s [{min(walls):.2f}-{max(walls):.2f}]"
+              f"   goal <= {GRADING_GOAL_S:.0f} s {verdict}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", required=True, help="the CMake build folder")
@@ -230,6 +259,7 @@ def main():
             for backend in BACKENDS:
                 results, differences = bench_backend(backend, programs, args.runs, env, scratch)
                 report(backend, results, differences, args.runs)
+            bench_grading(build, args.runs, env, scratch)
     except RunFailed as error:
         print(f"run_bench: {error}", file=sys.stderr)
         return 1

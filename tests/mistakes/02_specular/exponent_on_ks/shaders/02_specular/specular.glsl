@@ -1,4 +1,4 @@
-// MISTAKE: the exponent p on the whole product, ks and I / r^2 included.
+// MISTAKE (exponent_on_ks): the exponent p on the whole product, ks and I / r^2 included.
 // Lab 02 — 高光 Specular highlights: the reference solution of shaders/02_specular/specular.glsl.
 // Every vector and position is in WORLD space; n, v and l are unit vectors.
 #include "01_diffuse/diffuse.glsl"

@@ -1,4 +1,4 @@
-// MISTAKE: I / r instead of I / r^2 (sqrt of r2).
+// MISTAKE (falloff_r): I / r instead of I / r^2 (sqrt of r2).
 // Lab 02 — 高光 Specular highlights: the reference solution of shaders/02_specular/specular.glsl.
 // Every vector and position is in WORLD space; n, v and l are unit vectors.
 #include "01_diffuse/diffuse.glsl"

@@ -1,4 +1,4 @@
-// MISTAKE: h = v + l, not normalised.
+// MISTAKE (h_not_normalised): h = v + l, not normalised.
 // Lab 02 — 高光 Specular highlights: the reference solution of shaders/02_specular/specular.glsl.
 // Every vector and position is in WORLD space; n, v and l are unit vectors.
 #include "01_diffuse/diffuse.glsl"

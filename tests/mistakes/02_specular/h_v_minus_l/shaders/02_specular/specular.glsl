@@ -1,4 +1,4 @@
-// MISTAKE: h from v - l instead of v + l.
+// MISTAKE (h_v_minus_l): h from v - l instead of v + l.
 // Lab 02 — 高光 Specular highlights: the reference solution of shaders/02_specular/specular.glsl.
 // Every vector and position is in WORLD space; n, v and l are unit vectors.
 #include "01_diffuse/diffuse.glsl"

@@ -1,4 +1,4 @@
-// MISTAKE: ks.r for all three channels.
+// MISTAKE (ks_one_channel): ks.r for all three channels.
 // Lab 02 — 高光 Specular highlights: the reference solution of shaders/02_specular/specular.glsl.
 // Every vector and position is in WORLD space; n, v and l are unit vectors.
 #include "01_diffuse/diffuse.glsl"

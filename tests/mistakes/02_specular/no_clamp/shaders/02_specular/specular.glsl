@@ -1,4 +1,4 @@
-// MISTAKE: no clamp: pow(n . h, p) of a negative n . h.
+// MISTAKE (no_clamp): no clamp: pow(n . h, p) of a negative n . h.
 // Lab 02 — 高光 Specular highlights: the reference solution of shaders/02_specular/specular.glsl.
 // Every vector and position is in WORLD space; n, v and l are unit vectors.
 #include "01_diffuse/diffuse.glsl"

@@ -1,4 +1,4 @@
-// MISTAKE: no falloff I / r^2 on the specular term.
+// MISTAKE (no_falloff): no falloff I / r^2 on the specular term.
 // Lab 02 — 高光 Specular highlights: the reference solution of shaders/02_specular/specular.glsl.
 // Every vector and position is in WORLD space; n, v and l are unit vectors.
 #include "01_diffuse/diffuse.glsl"

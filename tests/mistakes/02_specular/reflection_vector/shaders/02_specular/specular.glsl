@@ -1,4 +1,4 @@
-// MISTAKE: the reflection vector R = reflect(-l, n) with v (the Phong model) instead of the half vector.
+// MISTAKE (reflection_vector): the reflection vector R = reflect(-l, n) with v (the Phong model) instead of the half vector.
 // Lab 02 — 高光 Specular highlights: the reference solution of shaders/02_specular/specular.glsl.
 // Every vector and position is in WORLD space; n, v and l are unit vectors.
 #include "01_diffuse/diffuse.glsl"

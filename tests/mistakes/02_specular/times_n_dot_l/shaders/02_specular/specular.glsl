@@ -1,4 +1,4 @@
-// MISTAKE: Ls multiplied by max(0, n . l), the factor the lecture crosses out.
+// MISTAKE (times_n_dot_l): Ls multiplied by max(0, n . l), the factor the lecture crosses out.
 // Lab 02 — 高光 Specular highlights: the reference solution of shaders/02_specular/specular.glsl.
 // Every vector and position is in WORLD space; n, v and l are unit vectors.
 #include "01_diffuse/diffuse.glsl"
