@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -16,14 +15,18 @@
 #include "app/lab_registry.h"
 #include "blinn_phong_oracle.h"
 #include "function_check.h"
+#include "graded_random.h"
+#include "graded_support.h"
 #include "harness.h"
 #include "registry.h"
+#include "render_pixels.h"
 #include "scene/camera_uniforms.h"
 #include "scene/sphere_scene.h"
 
 namespace {
 
 using namespace grading;
+using namespace graded;
 namespace scene = sandbox::scene;
 using glm::vec3;
 using glm::vec4;
@@ -35,51 +38,23 @@ constexpr int kFunctionCases = 1280;  // 20 rows of the harness's 64 cases
 
 // ---------------------------------------------------------------- inputs
 
-// Deterministic on every platform: mt19937 is specified exactly, the conversions are ours.
-class Inputs {
+constexpr float kZeroChannelChance = 0.2f;  // kd per channel
+
+// Every test draws from kSeed afresh, with floats that are the same with every C++ library.
+class Inputs : public graded::Random {
 public:
-    float uniform(float lo, float hi) { return lo + (hi - lo) * float(rng_() >> 8) / float(1u << 24); }
-    float logUniform(float lo, float hi) { return std::exp(uniform(std::log(lo), std::log(hi))); }
-    bool chance(float p) { return uniform(0.0f, 1.0f) < p; }
-    vec3 point(float extent) { return {uniform(-extent, extent), uniform(-extent, extent), uniform(-extent, extent)}; }
-    vec3 direction() {
-        for (;;) {
-            const vec3 d = point(1.0f);
-            const float len = glm::length(d);
-            if (len > 0.1f && len <= 1.0f) return d / len;
-        }
-    }
+    Inputs() : Random(kSeed, Floats::Bits) {}
     // A unit vector at cosine `c` from the unit vector n.
     vec3 atCosine(const vec3& n, float c) {
         vec3 t;
         do {
-            t = direction();
+            t = unit();
             t -= n * glm::dot(t, n);
         } while (glm::length(t) < 0.1f);
         t = glm::normalize(t);
         return glm::normalize(c * n + std::sqrt(std::max(0.0f, 1.0f - c * c)) * t);
     }
-    // A colour per RGB channel, each channel 0 now and then.
-    vec3 colour() {
-        vec3 k;
-        for (int i = 0; i < 3; ++i)
-            k[i] = chance(0.2f) ? 0.0f : uniform(0.0f, 1.0f);
-        return k;
-    }
-
-private:
-    std::mt19937 rng_{kSeed};
 };
-
-// Fails with the result's message alone (the student's feedback), plus `more`.
-void expectPass(const ::testing::AssertionResult& result, const std::string& more = "") {
-    if (!result) ADD_FAILURE() << result.message() << more;
-}
-
-std::vector<vec4> runStudent(const std::string& body, const std::vector<GpuCase>& cases) {
-    useShaders(Shaders::Student);
-    return evaluateGlsl(kIncludes, body, cases);
-}
 
 // toLight and squaredDistance: in0 = p, in1 = the light's position.
 constexpr const char* kToLightBody = "result = vec4(toLight(in0.xyz, in1.xyz), 0.0);";
@@ -92,7 +67,7 @@ std::vector<GpuCase> pointAndLightCases() {
     std::vector<GpuCase> cases(kFunctionCases);
     for (GpuCase& c : cases) {
         const vec3 p = in.point(in.chance(0.25f) ? kFarPoints : kNearPoints);
-        const vec3 light = p + in.direction() * in.logUniform(kMinLightDistance, kMaxLightDistance);
+        const vec3 light = p + in.unit() * in.logUniform(kMinLightDistance, kMaxLightDistance);
         c.in = {vec4(p, 0.0f), vec4(light, 0.0f)};
     }
     return cases;
@@ -148,18 +123,18 @@ std::string toLightHint(const std::vector<GpuCase>& cases, const std::vector<vec
 
 GRADED_TEST(Lab01, ToLightIsUnitAndTowardsTheLight, 10) {
     const auto cases = pointAndLightCases();
-    const auto got = runStudent(kToLightBody, cases);
+    const auto got = runStudent(kIncludes, kToLightBody, cases);
     FunctionCheck check{"toLight",
                         [](const GpuCase& c) { return vec4(oracle::toLight(vec3(c.in[0]), vec3(c.in[1])), 0.0f); },
                         describePointAndLight, toLightHint(cases, got)};
-    expectPass(matchesOracle(check, cases, got));
+    expectOk(matchesOracle(check, cases, got));
 }
 
 constexpr float kDistanceMatch = 1e-3f;  // relative: "yours is r" when within this of sqrt(r^2)
 
 GRADED_TEST(Lab01, SquaredDistance, 8) {
     const auto cases = pointAndLightCases();
-    const auto got = runStudent(kSquaredDistanceBody, cases);
+    const auto got = runStudent(kIncludes, kSquaredDistanceBody, cases);
     auto oracleOf = [](const GpuCase& c) {
         return vec4(oracle::squaredDistance(vec3(c.in[0]), vec3(c.in[1])), 0.0f, 0.0f, 0.0f);
     };
@@ -172,7 +147,7 @@ GRADED_TEST(Lab01, SquaredDistance, 8) {
               "the energy I spreads over a sphere of area 4πr², so I / r² arrives; return dot(d, d), d = lightPosition "
               "- p."
             : "r² = ||lightPosition - p||² = dot(d, d) with d = lightPosition - p.";
-    expectPass(matchesOracle({"squaredDistance", oracleOf, describePointAndLight, hint}, cases, got));
+    expectOk(matchesOracle({"squaredDistance", oracleOf, describePointAndLight, hint}, cases, got));
 }
 
 constexpr float kMinI = 0.1f, kMaxI = 100.0f;
@@ -183,7 +158,7 @@ GRADED_TEST(Lab01, LambertMatchesFormula, 15) {
     Inputs in;
     std::vector<GpuCase> cases;
     for (int i = 0; i < kFunctionCases; ++i) {
-        const vec3 n = in.direction();
+        const vec3 n = in.unit();
         vec3 l;
         switch (i % 8) {
             case 4:
@@ -192,13 +167,14 @@ GRADED_TEST(Lab01, LambertMatchesFormula, 15) {
             case 5: l = n; break;
             case 6: l = -n; break;
             case 7: l = in.atCosine(n, -in.uniform(0.0f, 1.0f)); break;
-            default: l = in.direction();
+            default: l = in.unit();
         }
-        cases.push_back(lambertCase({in.colour(), in.logUniform(kMinI, kMaxI), in.logUniform(kMinR2, kMaxR2), n, l}));
+        cases.push_back(lambertCase(
+            {in.colour(kZeroChannelChance), in.logUniform(kMinI, kMaxI), in.logUniform(kMinR2, kMaxR2), n, l}));
     }
     const FunctionCheck check{"lambertDiffuse", lambertOracle, describeLambert,
                               "漫反射着色 Diffuse shading: Ld = kd (I / r²) max(0, n·l), with kd per RGB channel."};
-    expectPass(matchesOracle(check, cases, runStudent(kLambertBody, cases)));
+    expectOk(matchesOracle(check, cases, runStudent(kIncludes, kLambertBody, cases)));
 }
 
 // ---------------------------------------------------------------- the lecture's properties
@@ -216,13 +192,13 @@ GRADED_TEST(Lab01, NoLightFromBehind, 10) {
     Inputs in;
     std::vector<GpuCase> cases;
     for (int i = 0; i < kPropertyCases; ++i) {
-        const vec3 n = in.direction(), l = in.atCosine(n, in.uniform(kMinGrazing, 1.0f));
-        const vec3 kd = in.colour() + vec3(0.1f);  // never black, so the back's light shows
+        const vec3 n = in.unit(), l = in.atCosine(n, in.uniform(kMinGrazing, 1.0f));
+        const vec3 kd = in.colour(kZeroChannelChance) + vec3(0.1f);  // never black, so the back's light shows
         const float I = in.logUniform(kMinI, kMaxI), r2 = I / in.logUniform(kMinArriving, kMaxArriving);
         cases.push_back(lambertCase({kd, I, r2, n, l}));
         cases.push_back(lambertCase({kd, I, r2, n, -l}));
     }
-    const auto got = runStudent(kLambertBody, cases);
+    const auto got = runStudent(kIncludes, kLambertBody, cases);
     int litFront = 0, negative = 0, mirrored = 0, other = 0, shown = -1;
     for (size_t i = 0; i < cases.size(); i += 2) {
         if (!isZero(got[i])) ++litFront;
@@ -276,14 +252,14 @@ GRADED_TEST(Lab01, FalloffInverseSquare, 10) {
     std::vector<Pair> pairs;
     for (float r : kFalloffDistances)
         for (float k : kFalloffFactors) {
-            const vec3 light = in.point(kNearPoints), l = in.direction();
+            const vec3 light = in.point(kNearPoints), l = in.unit();
             const float I = (k * r) * (k * r);  // Ld = kd at the far point
             for (float d : {r, k * r})
                 cases.push_back(
                     {{vec4(scene::kDefaultKd, I), vec4(light - d * l, 0.0f), vec4(light, 0.0f), vec4(l, 0.0f)}});
             pairs.push_back({r, k});
         }
-    const auto got = runStudent(kFalloffBody, cases);
+    const auto got = runStudent(kIncludes, kFalloffBody, cases);
     for (size_t i = 0; i < pairs.size(); ++i) {
         const float near = brightness(got[2 * i]), far = brightness(got[2 * i + 1]);
         const float r = pairs[i].r, k = pairs[i].k;
@@ -321,13 +297,13 @@ GRADED_TEST(Lab01, CosineLaw, 10) {
     Inputs in;
     std::vector<GpuCase> cases;
     for (int i = 0; i < kCosineNormals; ++i) {
-        const vec3 n = in.direction();
+        const vec3 n = in.unit();
         for (float degrees : kCosineAngles) {
             const vec3 l = in.atCosine(n, std::cos(glm::radians(degrees)));
             cases.push_back(lambertCase({scene::kDefaultKd, 1.0f, 1.0f, n, l}));
         }
     }
-    const auto got = runStudent(kLambertBody, cases);
+    const auto got = runStudent(kIncludes, kLambertBody, cases);
     for (int i = 0; i < kCosineNormals; ++i) {
         const size_t first = size_t(i * kCosineAngleCount);
         const float facing = brightness(got[first]);
@@ -362,7 +338,7 @@ GRADED_TEST(Lab01, KdPerChannel, 8) {
     for (float scale : kKdLightScales)
         for (const vec3& kd : kChannelKds)
             cases.push_back(lambertCase({kd, scale, 1.0f, n, n}));
-    const auto got = runStudent(kLambertBody, cases);
+    const auto got = runStudent(kIncludes, kLambertBody, cases);
     for (size_t i = 0; i < cases.size(); ++i) {
         const vec3 kd = lambertOf(cases[i]).kd, want = vec3(lambertOracle(cases[i])), yours = vec3(got[i]);
         if (closeEnough(vec4(want, 0.0f), vec4(yours, 0.0f))) continue;
@@ -404,21 +380,18 @@ glm::ivec2 pixelOf(const vec3& p, const PanelCamera& view) {
 // How far (8-bit levels, the worst channel) colour c lies outside the range of the colours of
 // the 3x3 pixels around `centre`: 0 when a point a fraction of a pixel away could show it,
 // however steep the shading is there.
-int outsideNeighbourhood(const sandbox::Image& image, const glm::u8vec4& c, glm::ivec2 centre) {
+int outsideNeighbourhood(const sandbox::Image& image, const glm::ivec3& c, glm::ivec2 centre) {
     glm::ivec3 lo(255), hi(0);
     for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
-            const glm::ivec3 q = glm::ivec3(glm::u8vec3(image.at(centre.x + dx, centre.y + dy)));
+            const glm::ivec3 q = rgb(image, centre.x + dx, centre.y + dy);
             lo = glm::min(lo, q);
             hi = glm::max(hi, q);
         }
     int outside = 0;
     for (int i = 0; i < 3; ++i)
-        outside = std::max({outside, lo[i] - int(c[i]), int(c[i]) - hi[i]});
+        outside = std::max({outside, lo[i] - c[i], c[i] - hi[i]});
     return outside;
-}
-std::string strRgb(const glm::u8vec4& c) {
-    return "(" + std::to_string(c.r) + ", " + std::to_string(c.g) + ", " + std::to_string(c.b) + ")";
 }
 
 GRADED_TEST(Lab01, DiffuseIndependentOfView, 9) {
@@ -438,13 +411,13 @@ GRADED_TEST(Lab01, DiffuseIndependentOfView, 9) {
             glm::dot(n, glm::normalize(views[1].camera.eye() - p)) < kMinFacing)
             continue;
         const glm::ivec2 a = pixelOf(p, views[0]), b = pixelOf(p, views[1]);
-        const glm::u8vec4 ca = image.at(a.x, a.y), cb = image.at(b.x, b.y);
+        const glm::ivec3 ca = rgb(image, a.x, a.y), cb = rgb(image, b.x, b.y);
         ++compared;
         if (std::max({ca.r, ca.g, ca.b, cb.r, cb.g, cb.b}) > kBlackLevel) ++lit;
         const int d = std::max(outsideNeighbourhood(image, ca, b), outsideNeighbourhood(image, cb, a));
         if (d <= kSameColourTolerance) continue;
         if (different++ == 0)
-            example = "the point " + str(p) + " is " + strRgb(ca) + " from the left camera and " + strRgb(cb) +
+            example = "the point " + str(p) + " is " + str(ca) + " from the left camera and " + str(cb) +
                       " from the right one";
     }
     if (lit == 0)
@@ -467,17 +440,15 @@ std::string whatViewShows(const std::string& view) {
     return view;
 }
 
-void expectViewMatchesReference(const std::string& view, const sandbox::RenderSettings& settings) {
-    const sandbox::Image expected = renderView(kLab, view, Shaders::Reference, settings);
-    expectPass(imagesMatch(view, expected, renderView(kLab, view, Shaders::Student, settings)),
-               "\nThe " + view + " view shows " + whatViewShows(view) + ". Compare ./sandbox run 01_diffuse --view " +
-                   view + " with the same run with --solution.");
+void expectView(const std::string& view, const sandbox::RenderSettings& settings) {
+    expectViewMatchesReference(kLab, view, settings, whatViewShows(view),
+                               " Compare ./sandbox run 01_diffuse --view " + view + " with the same run with --solution.");
 }
 
-GRADED_TEST(Lab01, ImageShaded, 4) { expectViewMatchesReference("shaded", {128, 128}); }
-GRADED_TEST(Lab01, ImageFalloff, 4) { expectViewMatchesReference("falloff", {160, 120}); }
-GRADED_TEST(Lab01, ImageKdRgb, 4) { expectViewMatchesReference("kd_rgb", {160, 160}); }
-GRADED_TEST(Lab01, ImageTwoViews, 4) { expectViewMatchesReference("two_views", kTwoViewsSettings); }
-GRADED_TEST(Lab01, ImageCosine, 4) { expectViewMatchesReference("cosine", {320, 96}); }
+GRADED_TEST(Lab01, ImageShaded, 4) { expectView("shaded", {128, 128}); }
+GRADED_TEST(Lab01, ImageFalloff, 4) { expectView("falloff", {160, 120}); }
+GRADED_TEST(Lab01, ImageKdRgb, 4) { expectView("kd_rgb", {160, 160}); }
+GRADED_TEST(Lab01, ImageTwoViews, 4) { expectView("two_views", kTwoViewsSettings); }
+GRADED_TEST(Lab01, ImageCosine, 4) { expectView("cosine", {320, 96}); }
 
 }  // namespace

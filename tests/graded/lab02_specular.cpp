@@ -10,8 +10,6 @@
 #include <functional>
 #include <iterator>
 #include <limits>
-#include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -20,14 +18,18 @@
 #include "02_specular/scene.h"
 #include "blinn_phong_oracle.h"
 #include "function_check.h"
+#include "graded_random.h"
+#include "graded_support.h"
 #include "harness.h"
+#include "likely_mistake.h"
 #include "registry.h"
-#include "scene/camera_uniforms.h"
+#include "render_pixels.h"
 #include "scene/sphere_scene.h"
 
 namespace {
 
 using namespace grading;
+using namespace graded;
 namespace sc = sandbox::scene;
 using sandbox::Image;
 
@@ -54,29 +56,16 @@ constexpr float kGrazing = 1e-3f;  // n . l at grazing incidence
 constexpr float kNDotHError = 1e-6f;
 constexpr float kSpecularTolerance = std::max(kRelativeTolerance, kMaxExponent * kNDotHError);
 
-class Random {
+// Lab 02's inputs: unit vectors drawn from a height and an angle, and the ranges above.
+class SpecularRandom : public graded::Random {
 public:
-    explicit Random(unsigned seed) : engine_(seed) {}
-    float uniform(float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(engine_); }
-    float logUniform(float lo, float hi) { return std::exp(uniform(std::log(lo), std::log(hi))); }
-    bool chance(float p) { return uniform(0.0f, 1.0f) < p; }
-    // Uniform on the unit sphere.
-    glm::vec3 unit() {
-        const float z = uniform(-1.0f, 1.0f), phi = uniform(0.0f, 2.0f * kPi), s = std::sqrt(1.0f - z * z);
-        return {s * std::cos(phi), s * std::sin(phi), z};
-    }
+    explicit SpecularRandom(unsigned seed) : Random(seed, Floats::Library, Units::Angles) {}
     // A unit vector at `angle` (radians) from the unit vector `axis`, in a random direction.
     glm::vec3 around(const glm::vec3& axis, float angle) {
-        glm::vec3 t = glm::cross(axis, unit());
-        while (glm::length(t) < 0.1f) t = glm::cross(axis, unit());
-        return glm::normalize(std::cos(angle) * axis + std::sin(angle) * glm::normalize(t));
+        return glm::normalize(std::cos(angle) * axis + std::sin(angle) * perpendicular(axis));
     }
     // ks per RGB channel in [0, 1], each channel 0 with probability kZeroChannelChance.
-    glm::vec3 ks() {
-        glm::vec3 c;
-        for (int i = 0; i < 3; ++i) c[i] = chance(kZeroChannelChance) ? 0.0f : uniform(0.0f, 1.0f);
-        return c;
-    }
+    glm::vec3 ks() { return colour(kZeroChannelChance); }
     float exponent() { return logUniform(kMinExponent, kMaxExponent); }
     float r2() { return logUniform(kMinR2, kMaxR2); }
     float intensity() { return uniform(kMinIntensity, kMaxIntensity); }
@@ -86,9 +75,6 @@ public:
         while (glm::length(v + l) < kMinBisector) l = unit();
         return l;
     }
-
-private:
-    std::mt19937 engine_;
 };
 
 // The angle between n and h at which max(0, n . h)^p falls to half its peak.
@@ -124,10 +110,9 @@ std::vector<GpuCase> encodeAll(const std::vector<SpecularInput>& inputs) {
 }
 
 std::vector<glm::vec4> evaluateSpecular(const std::vector<SpecularInput>& inputs) {
-    useShaders(Shaders::Student);
-    return evaluateGlsl(kIncludes,
-                        "result = vec4(blinnPhongSpecular(in0.xyz, in0.w, in1.w, in1.xyz, in2.xyz, in3.xyz, in2.w), 0.0);",
-                        encodeAll(inputs));
+    return runStudent(kIncludes,
+                      "result = vec4(blinnPhongSpecular(in0.xyz, in0.w, in1.w, in1.xyz, in2.xyz, in3.xyz, in2.w), 0.0);",
+                      encodeAll(inputs));
 }
 
 glm::vec3 expectedLs(const SpecularInput& s) { return oracle::blinnPhongSpecular(s.ks, s.I, s.r2, s.n, s.v, s.l, s.p); }
@@ -152,25 +137,7 @@ Found findWrong(int from, int to, const std::function<bool(size_t)>& wrong) {
     return f;
 }
 
-// ---- likely mistakes ----
-// A suspect: a typical wrong formula, and what it means in the lecture's words.
-struct Suspect {
-    std::string mistake;
-    std::function<glm::vec3(const SpecularInput&)> formula;
-};
-// A suspect must explain this share of the wrong results (degenerate cases may differ).
-constexpr float kExplainedShare = 0.9f;
-
-// A result that follows a suspect: NaN where it is NaN (pow of a negative number), Inf where
-// it overflows, close elsewhere.
-bool follows(const glm::vec3& suspected, const glm::vec4& got) {
-    for (int i = 0; i < 3; ++i) {
-        const float s = suspected[i], g = got[i];
-        const bool same = std::isfinite(s) ? closeEnough(s, g, kSpecularTolerance) : std::isnan(s) ? std::isnan(g) : s == g;
-        if (!same) return false;
-    }
-    return true;
-}
+// ---- likely mistakes (likely_mistake.h) ----
 
 glm::vec3 falloff(const SpecularInput& s) { return s.ks * (s.I / s.r2); }
 float lobe(float cosine, float p) { return std::pow(std::max(0.0f, cosine), p); }
@@ -194,8 +161,8 @@ const char* const kExponentMistake =
 
 // The mistakes a student's blinnPhongSpecular makes most often, as formulas (on a tie the first
 // that explains the results wins: all zeros reads as the starter).
-const std::vector<Suspect>& specularSuspects() {
-    static const std::vector<Suspect> suspects = {
+const std::vector<Suspect<SpecularInput>>& specularSuspects() {
+    static const std::vector<Suspect<SpecularInput>> suspects = {
         {"Ls is 0 for every input here: is blinnPhongSpecular still the starter's return vec3(0.0)?",
          [](const SpecularInput&) { return glm::vec3(0.0f); }},
         {kPhongMistake,
@@ -236,43 +203,24 @@ const std::vector<Suspect>& specularSuspects() {
 
 // Of the suspects that explain at least kExplainedShare of the student's results the oracle
 // rejects, the one that explains the most of all the results; "" when none does.
-std::string likelyMistake(const std::vector<SpecularInput>& inputs, const std::vector<glm::vec4>& got) {
-    std::vector<bool> wrong(inputs.size());
-    size_t wrongCount = 0;
-    for (size_t i = 0; i < inputs.size(); ++i) {
-        wrong[i] = !finite(got[i]) || !closeEnough(glm::vec4(expectedLs(inputs[i]), 0.0f), got[i], kSpecularTolerance);
-        wrongCount += wrong[i];
-    }
-    std::string best;
-    size_t bestCount = 0;
-    for (const Suspect& s : specularSuspects()) {
-        size_t all = 0, ofWrong = 0;
-        for (size_t i = 0; i < inputs.size(); ++i)
-            if (follows(s.formula(inputs[i]), got[i])) ++all, ofWrong += wrong[i];
-        if (wrongCount > 0 && ofWrong >= kExplainedShare * wrongCount && all > bestCount) best = s.mistake, bestCount = all;
-    }
-    return best;
+std::string likelySpecularMistake(const std::vector<SpecularInput>& inputs, const std::vector<glm::vec4>& got) {
+    return likelyMistake(
+        specularSuspects(), inputs, got, [](const SpecularInput& s) { return glm::vec4(expectedLs(s), 0.0f); },
+        kSpecularTolerance, MostOf::AllResults);
 }
 // "\nLikely mistake: ..." when a suspect explains the wrong results, else `otherwise`.
 std::string likelyMistakeOr(const std::vector<SpecularInput>& inputs, const std::vector<glm::vec4>& got,
                             const std::string& otherwise) {
-    const std::string likely = likelyMistake(inputs, got);
+    const std::string likely = likelySpecularMistake(inputs, got);
     return likely.empty() ? otherwise : "\nLikely mistake: " + likely;
 }
 
 // blinnPhongSpecular on `inputs` against the oracle, with the likely mistake named first.
 ::testing::AssertionResult specularMatchesOracle(const std::vector<SpecularInput>& inputs, const std::string& hint) {
     const std::vector<glm::vec4> got = evaluateSpecular(inputs);
-    const std::string mistake = likelyMistake(inputs, got);
     FunctionCheck check{"blinnPhongSpecular", [](const GpuCase& c) { return glm::vec4(expectedLs(decode(c)), 0.0f); },
-                        [](const GpuCase& c) { return describe(decode(c)); },
-                        (mistake.empty() ? "" : "Likely mistake: " + mistake + "\n") + hint, kSpecularTolerance};
-    return matchesOracle(check, encodeAll(inputs), got);
-}
-
-// Fails with the message alone, the student's feedback (without GoogleTest's "Value of:").
-void expectOk(const ::testing::AssertionResult& result) {
-    if (!result) ADD_FAILURE() << result.message();
+                        [](const GpuCase& c) { return describe(decode(c)); }, hint, kSpecularTolerance};
+    return matchesOracleNaming(check, likelySpecularMistake(inputs, got), encodeAll(inputs), got);
 }
 
 // ---- scaling laws: Ls(changed) = factor Ls(base), channel by channel ----
@@ -282,11 +230,8 @@ struct Scaling {
     glm::vec3 factor;
     std::string change;  // "ks (1, 1, 1) → (0.3, 0, 0.8)"
 };
-// What a wrong ratio Ls(changed) / Ls(base) usually means.
-struct WrongRatio {
-    std::string mistake;
-    std::function<glm::vec3(const Scaling&)> ratio;
-};
+// What a wrong ratio Ls(changed) / Ls(base) usually means: the ratio a typical mistake gives.
+using WrongRatio = Suspect<Scaling>;
 // A highlight that is clearly there: Ls(base) at least this, so that ratios mean something.
 constexpr float kClearHighlight = 1e-3f;
 constexpr float kRatioTolerance = 1e-3f;
@@ -310,7 +255,7 @@ constexpr float kRatioTolerance = 1e-3f;
         // The example: the first wrong pair, or better the first whose base has a clear highlight.
         if (wrong++ == 0 || (clear && !clearShown)) shown = int(i), clearShown = clear;
         for (size_t m = 0; m < wrongRatios.size(); ++m)
-            explained[m] += closeEnough(glm::vec4(wrongRatios[m].ratio(s) * base, 0.0f), glm::vec4(changed, 0.0f),
+            explained[m] += closeEnough(glm::vec4(wrongRatios[m].formula(s) * base, 0.0f), glm::vec4(changed, 0.0f),
                                         kRatioTolerance);
     }
     if (wrong == 0) return ::testing::AssertionSuccess();
@@ -334,7 +279,7 @@ constexpr float kRatioTolerance = 1e-3f;
 // ks at least kLeastKs per channel and the light near, so that a highlight clearly shows; n
 // random, v, l and p for the caller to choose.
 constexpr float kLeastKs = 0.1f, kMaxNearR2 = 20.0f;
-SpecularInput clearlyLit(Random& random) {
+SpecularInput clearlyLit(SpecularRandom& random) {
     SpecularInput s;
     s.ks = random.ks() + glm::vec3(kLeastKs);
     s.I = random.intensity();
@@ -344,7 +289,7 @@ SpecularInput clearlyLit(Random& random) {
 }
 
 // Inputs in a highlight (n close to h) with a falloff near 1, so that Ls is clearly there.
-SpecularInput inHighlight(Random& random, float maxExponent) {
+SpecularInput inHighlight(SpecularRandom& random, float maxExponent) {
     SpecularInput s;
     s.ks = glm::vec3(1.0f);
     s.I = random.uniform(1.0f, 10.0f);
@@ -367,30 +312,8 @@ sandbox::RenderSettings viewSettings(const std::string& view) {
     return {kViewSize, kViewSize};
 }
 
-void expectViewMatchesReference(const std::string& view, const std::string& whatItShows) {
-    const sandbox::RenderSettings settings = viewSettings(view);
-    const Image expected = renderView(kLab, view, Shaders::Reference, settings);
-    const Image yours = renderView(kLab, view, Shaders::Student, settings);
-    const auto result = imagesMatch(view, expected, yours);
-    if (!result) ADD_FAILURE() << result.message() << "\nThe " << view << " view shows " << whatItShows << ".";
-}
-
-// Where the ray through the centre of pixel (x, y) meets sc::kSphere, seen from the default
-// camera with the fitted projection of a width x height viewport.
-std::optional<glm::vec3> sphereAt(int x, int y, int width, int height) {
-    const glm::mat4 toWorld =
-        glm::inverse(sc::fittedProjection(sc::kLens, float(width) / float(height)) * sc::sphereCamera().view());
-    const glm::vec2 ndc{2.0f * (x + 0.5f) / width - 1.0f, 2.0f * (y + 0.5f) / height - 1.0f};
-    const glm::vec4 farPoint = toWorld * glm::vec4(ndc, 1.0f, 1.0f);
-    const glm::vec3 eye = sc::kSphereEye, dir = glm::normalize(glm::vec3(farPoint) / farPoint.w - eye);
-    const glm::vec3 oc = eye - sc::kSphere.centre;
-    const float b = glm::dot(oc, dir), disc = b * b - (glm::dot(oc, oc) - sc::kSphere.radius * sc::kSphere.radius);
-    if (disc < 0.0f) return std::nullopt;
-    return eye + (-b - std::sqrt(disc)) * dir;
-}
-std::string pixelName(const glm::vec2& pixel, int height) {
-    return "pixel (" + std::to_string(int(std::lround(pixel.x))) + ", " +
-           std::to_string(int(std::lround(height - 1 - pixel.y))) + ") from the top left";
+void expectView(const std::string& view, const std::string& whatItShows) {
+    expectViewMatchesReference(kLab, view, viewSettings(view), whatItShows);
 }
 
 }  // namespace
@@ -400,15 +323,14 @@ std::string pixelName(const glm::vec2& pixel, int height) {
 GRADED_TEST(Lab02, HalfVectorIsBisector, 10) {
     constexpr int kSameDirection = 64;  // cases with v = l
     constexpr float kUnitTolerance = 1e-4f;
-    Random random(kSeed);
+    SpecularRandom random(kSeed);
     std::vector<GpuCase> cases;
     for (int i = 0; i < kFunctionCases; ++i) {
         const glm::vec3 v = random.unit();
         const glm::vec3 l = i < kSameDirection ? v : random.lightFor(v);
         cases.push_back({{glm::vec4(v, 0.0f), glm::vec4(l, 0.0f)}});
     }
-    useShaders(Shaders::Student);
-    const auto got = evaluateGlsl(kIncludes, "result = vec4(halfVector(in0.xyz, in1.xyz), 0.0);", cases);
+    const auto got = runStudent(kIncludes, "result = vec4(halfVector(in0.xyz, in1.xyz), 0.0);", cases);
 
     const auto v = [](const GpuCase& c) { return glm::vec3(c.in[0]); };
     const auto l = [](const GpuCase& c) { return glm::vec3(c.in[1]); };
@@ -450,7 +372,7 @@ GRADED_TEST(Lab02, HalfVectorIsBisector, 10) {
 // ---- Blinn-Phong 高光着色: Ls = ks (I/r^2) max(0, n . h)^p ----
 
 GRADED_TEST(Lab02, SpecularMatchesFormula, 20) {
-    Random random(kSeed + 1);
+    SpecularRandom random(kSeed + 1);
     enum Kind { General, Highlight, ViewAtLight, GrazingLight, GrazingView, KindCount };
     std::vector<SpecularInput> inputs;
     for (int i = 0; i < kFunctionCases; ++i) {
@@ -488,7 +410,7 @@ GRADED_TEST(Lab02, HalfVectorNotReflection, 8) {
     constexpr float kMinAbove = 0.1f;                        // n . v and n . l
     constexpr float kDifferent = 0.25f;  // Phong and Blinn-Phong differ by this share at least
     constexpr float kMaxCaseExponent = 40.0f;
-    Random random(kSeed + 2);
+    SpecularRandom random(kSeed + 2);
     std::vector<SpecularInput> inputs;
     while (int(inputs.size()) < kCases) {
         SpecularInput s = clearlyLit(random);
@@ -516,7 +438,7 @@ GRADED_TEST(Lab02, NoNDotLFactor, 8) {
     constexpr float kMinBelowNL = -0.2f, kMaxBelowNL = -0.01f;
     constexpr float kMaxViewTilt = 20.0f;  // ... and v within this many degrees of n
     constexpr float kMaxBelowExponent = 8.0f;
-    Random random(kSeed + 3);
+    SpecularRandom random(kSeed + 3);
     std::vector<SpecularInput> inputs;
     while (int(inputs.size()) < kCases) {
         SpecularInput s = clearlyLit(random);
@@ -607,7 +529,7 @@ GRADED_TEST(Lab02, HighlightNarrowsWithP, 8) {
 
 GRADED_TEST(Lab02, KsScalesHighlight, 6) {
     constexpr int kPairs = 608;
-    Random random(kSeed + 4);
+    SpecularRandom random(kSeed + 4);
     std::vector<Scaling> scalings;
     for (int i = 0; i < kPairs; ++i) {
         const SpecularInput base = inHighlight(random, kMaxExponent / 4);
@@ -631,7 +553,7 @@ GRADED_TEST(Lab02, SpecularFalloff, 6) {
     constexpr int kPairs = 608;
     constexpr float kMaxFarther = 100.0f;  // r² times up to this
     constexpr float kMinBrighter = 0.2f, kMaxBrighter = 5.0f;  // I times this
-    Random random(kSeed + 5);
+    SpecularRandom random(kSeed + 5);
     std::vector<Scaling> scalings;
     for (int i = 0; i < kPairs; ++i) {
         const SpecularInput base = inHighlight(random, kMaxExponent / 4);
@@ -665,7 +587,7 @@ GRADED_TEST(Lab02, NoHighlightBelowHorizon, 8) {
     constexpr float kMaxBelowDegrees = 60.0f;  // h at 90° + up to this from n
     constexpr float kJustBelowDegrees = 0.05f;
     const float kExponents[] = {1.0f, 2.5f, 10.0f, 37.3f, 150.0f, 150.5f, 333.3f, kMaxExponent};
-    Random random(kSeed + 6);
+    SpecularRandom random(kSeed + 6);
     std::vector<SpecularInput> inputs;
     for (int i = 0; i < kBelow + kLit; ++i) {
         SpecularInput s = clearlyLit(random);
@@ -721,20 +643,20 @@ GRADED_TEST(Lab02, HighlightWhereNDotHIsLargest, 6) {
     constexpr float kMaxDistance = 2.5f;  // pixels
     constexpr int kLeastAboveBackground = 30;  // 8-bit levels (summed over RGB)
     const Image image = renderView(kLab, "shaded", Shaders::Student, {kViewSize, kViewSize, {"kd=0"}});
+    const SphereView sphere(image.width, image.height, SphereView::RayFrom::Eye);
     float bestNH = -2.0f;
     glm::vec2 expected{0.0f};
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x)
-            if (const auto p = sphereAt(x, y, image.width, image.height)) {
-                const glm::vec3 n = glm::normalize(*p - sc::kSphere.centre);
-                const float nh = glm::dot(n, oracle::halfVector(oracle::toLight(*p, sc::kSphereEye),
-                                                                oracle::toLight(*p, sc::kDefaultLightPosition)));
+            if (const auto s = sphere.at(x, y)) {
+                const float nh = glm::dot(s->n, oracle::halfVector(oracle::toLight(s->p, sc::kSphereEye),
+                                                                   oracle::toLight(s->p, sc::kDefaultLightPosition)));
                 if (nh > bestNH) bestNH = nh, expected = {float(x), float(y)};
             }
     // The centre of the brightest pixels (summed RGB) of the student's render.
     const auto brightness = [&](int x, int y) {
-        const glm::u8vec4 c = image.at(x, y);
-        return int(c.r) + int(c.g) + int(c.b);
+        const glm::ivec3 c = rgb(image, x, y);
+        return c.r + c.g + c.b;
     };
     int brightest = 0;
     for (int y = 0; y < image.height; ++y)
@@ -765,17 +687,17 @@ GRADED_TEST(Lab02, HighlightWhereNDotHIsLargest, 6) {
 // ---- every view against the reference solution ----
 
 GRADED_TEST(Lab02, ImageShaded, 5) {
-    expectViewMatchesReference("shaded", "Ld + Ls: the lab-01 sphere with a small white highlight on the upper left");
+    expectView("shaded", "Ld + Ls: the lab-01 sphere with a small white highlight on the upper left");
 }
 GRADED_TEST(Lab02, ImageKsPGrid, 5) {
-    expectViewMatchesReference("ks_p_grid", "the lecture's grid: ks = 0.15, 0.4, 0.8 down the rows (brighter "
-                                            "highlights), p = 10, 50, 150, 400 along the columns (smaller highlights)");
+    expectView("ks_p_grid", "the lecture's grid: ks = 0.15, 0.4, 0.8 down the rows (brighter "
+                            "highlights), p = 10, 50, 150, 400 along the columns (smaller highlights)");
 }
 GRADED_TEST(Lab02, ImagePhongVsBlinn, 5) {
-    expectViewMatchesReference("phong_vs_blinn", "Phong's max(0, R·v)^p on the left (not yours) and your Blinn-Phong "
-                                                 "max(0, n·h)^p on the right, with the same p");
+    expectView("phong_vs_blinn", "Phong's max(0, R·v)^p on the left (not yours) and your Blinn-Phong "
+                                 "max(0, n·h)^p on the right, with the same p");
 }
 GRADED_TEST(Lab02, ImageCosinePower, 5) {
-    expectViewMatchesReference("cosine_power", "余弦指数: the highlight alone (and a faint diffuse outline) for p = 1, 10, "
-                                               "50, 150, 500, narrower from left to right");
+    expectView("cosine_power", "余弦指数: the highlight alone (and a faint diffuse outline) for p = 1, 10, "
+                               "50, 150, 500, narrower from left to right");
 }

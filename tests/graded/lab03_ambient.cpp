@@ -8,8 +8,6 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
-#include <optional>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -19,14 +17,18 @@
 #include "03_ambient/scene.h"
 #include "blinn_phong_oracle.h"
 #include "function_check.h"
+#include "graded_random.h"
+#include "graded_support.h"
 #include "harness.h"
+#include "likely_mistake.h"
 #include "registry.h"
-#include "scene/camera_uniforms.h"
+#include "render_pixels.h"
 #include "scene/sphere_scene.h"
 
 namespace {
 
 using namespace grading;
+using namespace graded;
 namespace sc = sandbox::scene;
 using sandbox::Image;
 
@@ -52,38 +54,14 @@ constexpr float kFarChance = 0.25f;        // shading points far from the origin
 constexpr float kLeastColour = 0.05f;      // added to colours that must not be 0 (La must show)
 constexpr float kHighlightSpread = 0.05f;  // how far v strays from the mirror direction
 
-class Random {
+// Lab 03's inputs: graded::Random, and unit vectors at a given cosine from a normal.
+class AmbientRandom : public graded::Random {
 public:
-    explicit Random(unsigned seed) : engine_(seed) {}
-    float uniform(float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(engine_); }
-    float logUniform(float lo, float hi) { return std::exp(uniform(std::log(lo), std::log(hi))); }
-    bool chance(float p) { return uniform(0.0f, 1.0f) < p; }
-    int index(int count) { return std::uniform_int_distribution<int>(0, count - 1)(engine_); }
-    glm::vec3 unit() {
-        for (;;) {
-            const glm::vec3 v{uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)};
-            const float len = glm::length(v);
-            if (len > 0.1f && len <= 1.0f) return v / len;
-        }
-    }
+    using graded::Random::Random;
     // A unit vector w with n . w = cosine (n a unit vector).
     glm::vec3 atAngle(const glm::vec3& n, float cosine) {
-        glm::vec3 t = glm::cross(n, unit());
-        while (glm::length(t) < 0.1f) t = glm::cross(n, unit());
-        return glm::normalize(cosine * n + std::sqrt(1.0f - cosine * cosine) * glm::normalize(t));
+        return glm::normalize(cosine * n + std::sqrt(1.0f - cosine * cosine) * perpendicular(n));
     }
-    // A colour per RGB channel in [0, hi], each channel 0 with probability zeroChance.
-    glm::vec3 colour(float zeroChance, float hi = 1.0f) {
-        glm::vec3 c;
-        for (int i = 0; i < 3; ++i) c[i] = chance(zeroChance) ? 0.0f : uniform(0.0f, hi);
-        return c;
-    }
-    glm::vec3 point(float extent) {
-        return {uniform(-extent, extent), uniform(-extent, extent), uniform(-extent, extent)};
-    }
-
-private:
-    std::mt19937 engine_;
 };
 
 float dotNL(const glm::vec3& p, const glm::vec3& n, const glm::vec3& light) {
@@ -149,8 +127,7 @@ std::vector<glm::vec4> evaluateBlinnPhong(const Palette& palette, const std::vec
                              "    Material m = Material(kKa[k], kKd[k], kKs[k], in0.w);\n"
                              "    PointLight light = PointLight(in2.xyz, in1.w);\n"
                              "    result = vec4(blinnPhong(m, light, kIa[k], in0.xyz, in1.xyz, in3.xyz), 0.0);";
-    useShaders(Shaders::Student);
-    return evaluateGlsl(kIncludes, body, cases);
+    return runStudent(kIncludes, body, cases);
 }
 
 std::string describe(const BlinnPhongInput& in) {
@@ -183,42 +160,11 @@ FunctionCheck blinnPhongCheck(const Palette& palette, const std::string& functio
             [&palette](const GpuCase& c) { return describe(decode(palette, c)); }, hint + kUsesAmbient};
 }
 
-// ---- likely mistakes ----
-// A suspect: a typical wrong formula, and what it means in the lecture's words.
-struct Suspect {
-    std::string mistake;
-    std::function<glm::vec3(const GpuCase&)> formula;
-};
-// A suspect must explain this share of the wrong results (degenerate cases may differ).
-constexpr float kExplainedShare = 0.9f;
-
-// The suspect that explains the most of the results the oracle rejects (at least
-// kExplainedShare of them), or "" when none does.
-std::string likelyMistake(const FunctionCheck& check, const std::vector<Suspect>& suspects,
-                          const std::vector<GpuCase>& cases, const std::vector<glm::vec4>& got) {
-    std::vector<size_t> wrong;
-    for (size_t i = 0; i < cases.size(); ++i)
-        if (!finite(got[i]) || !closeEnough(check.expected(cases[i]), got[i], check.relativeTolerance))
-            wrong.push_back(i);
-    std::string best;
-    size_t bestCount = 0;
-    for (const Suspect& s : suspects) {
-        size_t count = 0;
-        for (size_t i : wrong)
-            count += closeEnough(glm::vec4(s.formula(cases[i]), 0.0f), got[i], check.relativeTolerance);
-        if (count > bestCount && count >= kExplainedShare * wrong.size()) best = s.mistake, bestCount = count;
-    }
-    return best;
-}
-
-// matchesOracle, with the likely mistake (when a suspect explains the wrong results) first.
-::testing::AssertionResult matchesOracleOrSuspect(FunctionCheck check, const std::vector<Suspect>& suspects,
-                                                  const std::vector<GpuCase>& cases,
-                                                  const std::vector<glm::vec4>& got) {
-    const std::string mistake = likelyMistake(check, suspects, cases, got);
-    if (!mistake.empty()) check.hint = "Likely mistake: " + mistake + "\n" + check.hint;
-    return matchesOracle(check, cases, got);
-}
+// ---- likely mistakes (likely_mistake.h) ----
+// Suspects of the cases themselves; the one named explains the most of the results the oracle
+// rejects (at least kExplainedShare of them).
+using CaseSuspect = Suspect<GpuCase>;
+constexpr MostOf kMostOf = MostOf::WrongResults;
 
 // ---- renders ----
 constexpr int kViewSize = 128;    // one-sphere views
@@ -241,53 +187,16 @@ sandbox::RenderSettings propertySettings() {
 }
 Image propertyView(const std::string& view) { return renderView(kLab, view, Shaders::Student, propertySettings()); }
 
-// A pixel of a one-sphere view that shows the sphere, with the analytic point and normal.
-struct SpherePixel {
-    int x, y;  // row 0 at the bottom
-    glm::vec3 p, n;
-};
-// Where the ray through the centre of pixel (x, y) of a width x height view meets sc::kSphere;
-// toWorld takes clip space back to world space.
-std::optional<SpherePixel> sphereAt(int x, int y, int width, int height, const glm::mat4& toWorld) {
-    const glm::vec2 ndc{2.0f * (x + 0.5f) / width - 1.0f, 2.0f * (y + 0.5f) / height - 1.0f};
-    const glm::vec4 nearPoint = toWorld * glm::vec4(ndc, -1.0f, 1.0f), farPoint = toWorld * glm::vec4(ndc, 1.0f, 1.0f);
-    const glm::vec3 origin = glm::vec3(nearPoint) / nearPoint.w;
-    const glm::vec3 dir = glm::normalize(glm::vec3(farPoint) / farPoint.w - origin);
-    const glm::vec3 oc = origin - sc::kSphere.centre;
-    const float b = glm::dot(oc, dir), disc = b * b - (glm::dot(oc, oc) - sc::kSphere.radius * sc::kSphere.radius);
-    if (disc < 0.0f) return std::nullopt;
-    const glm::vec3 p = origin + (-b - std::sqrt(disc)) * dir;
-    return SpherePixel{x, y, p, glm::normalize(p - sc::kSphere.centre)};
-}
-// The pixels of a one-sphere view (the default camera, the fitted projection) whose whole 3x3
-// neighbourhood shows the sphere (an edge may be a pixel over).
-std::vector<SpherePixel> sphereInterior(int width, int height) {
-    const glm::mat4 toWorld =
-        glm::inverse(sc::fittedProjection(sc::kLens, float(width) / float(height)) * sc::sphereCamera().view());
-    std::vector<SpherePixel> inside;
-    for (int y = 1; y + 1 < height; ++y)
-        for (int x = 1; x + 1 < width; ++x) {
-            bool all = true;
-            for (int dy = -1; dy <= 1 && all; ++dy)
-                for (int dx = -1; dx <= 1 && all; ++dx)
-                    all = sphereAt(x + dx, y + dy, width, height, toWorld).has_value();
-            if (all) inside.push_back(*sphereAt(x, y, width, height, toWorld));
-        }
-    return inside;
+// The pixels of a one-sphere view whose whole 3x3 neighbourhood shows the sphere.
+std::vector<SpherePixel> sphereInterior(const Image& view) {
+    return SphereView(view.width, view.height, SphereView::RayFrom::NearPlane).interior();
 }
 
 constexpr int kMaxLevel = 255;
 glm::ivec3 level(const glm::vec3& L) { return glm::ivec3(glm::round(glm::clamp(L, 0.0f, 1.0f) * float(kMaxLevel))); }
-glm::ivec3 rgb(const Image& image, int x, int y) { return glm::ivec3(glm::u8vec3(image.at(x, y))); }
 bool within(const glm::ivec3& a, const glm::ivec3& b, int levels) {
     const glm::ivec3 d = glm::abs(a - b);
     return std::max({d.x, d.y, d.z}) <= levels;
-}
-std::string str(const glm::ivec3& c) {
-    return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ", " + std::to_string(c.z) + ")";
-}
-std::string pixelName(int x, int y, int height) {
-    return "pixel (" + std::to_string(x) + ", " + std::to_string(height - 1 - y) + ") from the top left";
 }
 
 // Why a pixel c of the sum view on the side facing away from the light is not ka Ia (want).
@@ -333,17 +242,8 @@ std::string missingTerms(const std::vector<ShadedTerm>& terms, int subset) {
            ".";
 }
 
-// Fails with the message alone, the student's feedback (without GoogleTest's "Value of:").
-void expectOk(const ::testing::AssertionResult& result) {
-    if (!result) ADD_FAILURE() << result.message();
-}
-
-void expectViewMatchesReference(const std::string& view, const std::string& whatItShows) {
-    const sandbox::RenderSettings settings = viewSettings(view);
-    const Image expected = renderView(kLab, view, Shaders::Reference, settings);
-    const Image yours = renderView(kLab, view, Shaders::Student, settings);
-    const auto result = imagesMatch(view, expected, yours);
-    if (!result) ADD_FAILURE() << result.message() << "\nThe " << view << " view shows " << whatItShows << ".";
+void expectView(const std::string& view, const std::string& whatItShows) {
+    expectViewMatchesReference(kLab, view, viewSettings(view), whatItShows);
 }
 
 }  // namespace
@@ -351,7 +251,7 @@ void expectViewMatchesReference(const std::string& view, const std::string& what
 // ---- 环境光着色 Ambient shading: La = ka Ia ----
 
 GRADED_TEST(Lab03, AmbientIsKaIa, 15) {
-    Random random(kSeed);
+    AmbientRandom random(kSeed);
     std::vector<GpuCase> cases;
     const glm::vec3 kEdges[] = {glm::vec3(0.0f), glm::vec3(1.0f), glm::vec3(0.0f, 0.5f, 1.0f),
                                 glm::vec3(1.0f, 0.0f, 0.25f)};
@@ -360,8 +260,7 @@ GRADED_TEST(Lab03, AmbientIsKaIa, 15) {
     while (int(cases.size()) < kFunctionCases)
         cases.push_back({{glm::vec4(random.colour(kZeroChannelChance / 2), 0.0f),
                           glm::vec4(random.colour(kZeroChannelChance / 2, kMaxAmbientLight), 0.0f)}});
-    useShaders(Shaders::Student);
-    const auto got = evaluateGlsl(kIncludes, "result = vec4(ambient(in0.xyz, in1.xyz), 0.0);", cases);
+    const auto got = runStudent(kIncludes, "result = vec4(ambient(in0.xyz, in1.xyz), 0.0);", cases);
 
     const auto ka = [](const GpuCase& c) { return glm::vec3(c.in[0]); };
     const auto Ia = [](const GpuCase& c) { return glm::vec3(c.in[1]); };
@@ -369,20 +268,20 @@ GRADED_TEST(Lab03, AmbientIsKaIa, 15) {
         "ambient", [&](const GpuCase& c) { return glm::vec4(oracle::ambient(ka(c), Ia(c)), 0.0f); },
         [&](const GpuCase& c) { return "ka = " + str(ka(c)) + ", Ia = " + str(Ia(c)); },
         "环境光着色 Ambient shading: La = ka Ia, channel by channel (ka.r Ia.r, ka.g Ia.g, ka.b Ia.b)."};
-    const std::vector<Suspect> suspects = {
+    const std::vector<CaseSuspect> suspects = {
         {"ambient returns vec3(0.0), the starter's TODO: return ka * Ia.",
          [](const GpuCase&) { return glm::vec3(0.0f); }},
         {"ka + Ia: the ambient term is a product, La = ka Ia.", [&](const GpuCase& c) { return ka(c) + Ia(c); }},
         {"ka alone: multiply by the ambient light Ia.", ka},
         {"Ia alone: multiply by the ambient coefficient ka.", Ia},
     };
-    expectOk(matchesOracleOrSuspect(check, suspects, cases, got));
+    expectOk(matchesOracleOrSuspect(check, suspects, cases, got, kMostOf));
 }
 
 GRADED_TEST(Lab03, AmbientIndependentOfLight, 15) {
     // Inputs where Ld = Ls = 0, so that L = La: half with the light and the half vector
     // behind the surface (n . l < 0, n . h < 0), half with kd = ks = 0 under any light.
-    Random random(kSeed + 1);
+    AmbientRandom random(kSeed + 1);
     constexpr int kPaletteSize = 16;
     Palette palette;
     for (int i = 0; i < kPaletteSize; ++i) {
@@ -424,7 +323,7 @@ GRADED_TEST(Lab03, AmbientIndependentOfLight, 15) {
         "环境光 Blinn-Phong 模型假定环境光着色不依赖于任何光线 (ambient shading does not depend on any light): where the "
         "diffuse and specular terms are 0 (the surface faces away from the light and from h, or kd = ks = 0), "
         "L = La = ka Ia exactly, whatever the light's position and intensity and the normal n.");
-    const std::vector<Suspect> suspects = {
+    const std::vector<CaseSuspect> suspects = {
         {"black: the ambient term La is missing from blinnPhong (L = La + Ld + Ls; 呈现一点物体原本的颜色，而不是黑色).",
          [](const GpuCase&) { return glm::vec3(0.0f); }},
         {"ka Ia I/r²: the ambient term is multiplied by the light's falloff I/r²; La = ka Ia has no light in it.",
@@ -438,7 +337,7 @@ GRADED_TEST(Lab03, AmbientIndependentOfLight, 15) {
         {"kd Ia: the ambient term must use the ambient coefficient m.ka, not m.kd.",
          [&](const GpuCase& c) { return oracle::ambient(in(c).m.kd, in(c).Ia); }},
     };
-    expectOk(matchesOracleOrSuspect(check, suspects, cases, got));
+    expectOk(matchesOracleOrSuspect(check, suspects, cases, got, kMostOf));
 }
 
 GRADED_TEST(Lab03, UnlitSideIsAmbient, 10) {
@@ -454,7 +353,7 @@ GRADED_TEST(Lab03, UnlitSideIsAmbient, 10) {
     const glm::ivec3 withKd = level(oracle::ambient(sc::kDefaultKd, kPropertyIa));
     size_t checked = 0, wrong = 0;
     std::string example;
-    for (const SpherePixel& s : sphereInterior(sum.width, sum.height)) {
+    for (const SpherePixel& s : sphereInterior(sum)) {
         const glm::vec3 lit = oracle::blinnPhong(material, light, kPropertyIa, s.p, s.n, sc::kSphereEye) -
                               oracle::ambient(kPropertyKa, kPropertyIa);
         if (dotNL(s.p, s.n, light.position) > -kFacingAway || glm::max(lit.x, glm::max(lit.y, lit.z)) > kNoLight)
@@ -479,7 +378,7 @@ GRADED_TEST(Lab03, UnlitSideIsAmbient, 10) {
 // ---- Blinn-Phong 反射模型: L = La + Ld + Ls ----
 
 GRADED_TEST(Lab03, BlinnPhongMatchesFormula, 25) {
-    Random random(kSeed + 2);
+    AmbientRandom random(kSeed + 2);
     constexpr int kPaletteSize = 32;
     Palette palette;
     for (int i = 0; i < kPaletteSize; ++i)
@@ -519,7 +418,7 @@ GRADED_TEST(Lab03, BlinnPhongMatchesFormula, 25) {
         "Blinn-Phong 反射模型: L = La + Ld + Ls = ka Ia + kd (I/r²) max(0, n·l) + ks (I/r²) max(0, n·h)^p, built "
         "from l = toLight(p, light.position), v = toLight(p, eye), r² = squaredDistance(p, light.position); the "
         "exponent is m.p, the shading point p.");
-    const std::vector<Suspect> suspects = {
+    const std::vector<CaseSuspect> suspects = {
         {"black: your ambient() returns vec3(0.0) and blinnPhong adds nothing else (the starter): L = La + Ld + Ls.",
          [](const GpuCase&) { return glm::vec3(0.0f); }},
         {"only La, the starter's return ambient(m.ka, Ia): add Ld and Ls.",
@@ -539,7 +438,7 @@ GRADED_TEST(Lab03, BlinnPhongMatchesFormula, 25) {
         {"v is the direction to the light: the eye is the camera's position, eye, not light.position.",
          [&](const GpuCase& c) { return seenFrom(c, oracle::toLight(in(c).p, in(c).light.position)); }},
     };
-    expectOk(matchesOracleOrSuspect(check, suspects, cases, got));
+    expectOk(matchesOracleOrSuspect(check, suspects, cases, got, kMostOf));
 }
 
 GRADED_TEST(Lab03, SumOfThreeTerms, 15) {
@@ -558,7 +457,7 @@ GRADED_TEST(Lab03, SumOfThreeTerms, 15) {
     std::vector<int> matches(kAllTerms + 1, 0);  // pixels where the sum view equals each subset's sum
     int checked = 0, worst = kRounding;
     std::string example;  // the pixel that differs the most
-    for (const SpherePixel& s : sphereInterior(sum.width, sum.height)) {
+    for (const SpherePixel& s : sphereInterior(sum)) {
         const glm::ivec3 yours = rgb(sum, s.x, s.y), all = sumOf(terms, kAllTerms, s);
         if (glm::any(glm::greaterThan(glm::max(yours, all), glm::ivec3(kSaturated)))) continue;
         ++checked;
@@ -584,17 +483,15 @@ GRADED_TEST(Lab03, SumOfThreeTerms, 15) {
 // ---- every view against the reference solution ----
 
 GRADED_TEST(Lab03, ImageAmbient, 5) {
-    expectViewMatchesReference("ambient", "La = ka Ia alone: one flat colour, the same everywhere");
+    expectView("ambient", "La = ka Ia alone: one flat colour, the same everywhere");
 }
 GRADED_TEST(Lab03, ImageDiffuse, 2) {
-    expectViewMatchesReference("diffuse",
-                               "Ld alone, with the lab-01 functions (the reference ones when lab 03 is graded)");
+    expectView("diffuse", "Ld alone, with the lab-01 functions (the reference ones when lab 03 is graded)");
 }
 GRADED_TEST(Lab03, ImageSpecular, 2) {
-    expectViewMatchesReference("specular",
-                               "Ls alone, with the lab-02 functions (the reference ones when lab 03 is graded)");
+    expectView("specular", "Ls alone, with the lab-02 functions (the reference ones when lab 03 is graded)");
 }
 GRADED_TEST(Lab03, ImageBlinnPhong, 6) {
-    expectViewMatchesReference("blinn_phong", "ambient, diffuse, specular and their sum blinnPhong(), left to right");
+    expectView("blinn_phong", "ambient, diffuse, specular and their sum blinnPhong(), left to right");
 }
-GRADED_TEST(Lab03, ImageSum, 5) { expectViewMatchesReference("sum", "L = La + Ld + Ls: your blinnPhong"); }
+GRADED_TEST(Lab03, ImageSum, 5) { expectView("sum", "L = La + Ld + Ls: your blinnPhong"); }

@@ -1,0 +1,37 @@
+#pragma once
+// What every lab's graded tests do alike: run the student's GLSL, fail with the student's feedback alone, compare a view with the reference.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "harness.h"
+
+namespace graded {
+
+// Fails with the result's message alone, the student's feedback (without GoogleTest's
+// "Value of:"), then `more`.
+inline void expectOk(const ::testing::AssertionResult& result, const std::string& more = "") {
+    if (!result) ADD_FAILURE() << result.message() << more;
+}
+
+// grading::evaluateGlsl with the student's shaders.
+inline std::vector<glm::vec4> runStudent(const std::vector<std::string>& includes, const std::string& body,
+                                         const std::vector<grading::GpuCase>& cases) {
+    grading::useShaders(grading::Shaders::Student);
+    return grading::evaluateGlsl(includes, body, cases);
+}
+
+// One view of `lab` rendered with the student's shaders against the reference: on a
+// difference, the comparison's message, "The <view> view shows <whatItShows>." and `more`.
+inline void expectViewMatchesReference(const std::string& lab, const std::string& view,
+                                       const sandbox::RenderSettings& settings, const std::string& whatItShows,
+                                       const std::string& more = "") {
+    const sandbox::Image expected = grading::renderView(lab, view, grading::Shaders::Reference, settings);
+    const sandbox::Image yours = grading::renderView(lab, view, grading::Shaders::Student, settings);
+    expectOk(grading::imagesMatch(view, expected, yours), "\nThe " + view + " view shows " + whatItShows + "." + more);
+}
+
+}  // namespace graded
