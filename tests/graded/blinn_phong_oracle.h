@@ -61,4 +61,18 @@ inline glm::vec3 blinnPhong(const Material& m, const PointLight& light, const gl
            blinnPhongSpecular(m.ks, light.intensity, r2, n, v, l, m.p);
 }
 
+// Lab 04 (着色频率 Shading frequencies)
+// 平面着色 Flat shading: the unit normal of the plane spanned by a then b, normalize(a × b);
+// (0, 0, 0) when a × b = 0 (a and b parallel: no plane, no normal).
+inline glm::vec3 faceNormal(const glm::vec3& a, const glm::vec3& b) {
+    const glm::vec3 c = glm::cross(a, b);
+    return c == glm::vec3(0.0f) ? c : glm::normalize(c);
+}
+// 需要对插值后的法向量进行归一化: n / |n|, and (0, 0, 0) for n = 0.
+inline glm::vec3 renormalised(const glm::vec3& n) { return n == glm::vec3(0.0f) ? n : glm::normalize(n); }
+// 重心坐标 Barycentric interpolation: x_i phi_i + x_j phi_j + x_k phi_k (phi_i + phi_j + phi_k = 1).
+inline glm::vec3 barycentric(const glm::vec3& xi, const glm::vec3& xj, const glm::vec3& xk, const glm::vec3& phi) {
+    return xi * phi.x + xj * phi.y + xk * phi.z;
+}
+
 }  // namespace oracle

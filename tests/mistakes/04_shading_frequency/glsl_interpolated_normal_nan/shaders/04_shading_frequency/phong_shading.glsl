@@ -1,0 +1,15 @@
+// Mistake: interpolatedNormal is normalize(n), which is 0/0 = NaN for n = (0, 0, 0).
+// Lab 04 — Phong 着色法 Phong shading: the reference solution of
+// shaders/04_shading_frequency/phong_shading.glsl. Every vector and position is in WORLD space.
+#include "03_ambient/ambient.glsl"
+#include "common/blinn_phong_types.glsl"
+
+// "需要对插值后的法向量进行归一化": n / ||n||, and (0, 0, 0) for the zero vector.
+vec3 interpolatedNormal(vec3 n) {
+    return normalize(n);
+}
+
+// blinnPhong at every pixel, with the re-normalised interpolated normal.
+vec3 phongShading(Material m, PointLight light, vec3 Ia, vec3 p, vec3 n, vec3 eye) {
+    return blinnPhong(m, light, Ia, p, interpolatedNormal(n), eye);
+}
