@@ -72,10 +72,11 @@ std::vector<std::string> includeCandidates(const std::string& includer, const st
         if (std::find(candidates.begin(), candidates.end(), c) == candidates.end())
             candidates.push_back(c);
     };
-    // A single-file override (the grader's) wins over every folder.
+    // A single-file override (the grader's) is the only candidate: a submission that lacks
+    // the file must fail naming it, not fall back to the project's starter.
     if (logicalDir)
-        if (auto file = shaderOverride((*logicalDir / name).generic_string())) add(*file);
-    if (auto file = shaderOverride(name)) add(*file);
+        if (auto file = shaderOverride((*logicalDir / name).generic_string())) return {absoluteNormal(*file)};
+    if (auto file = shaderOverride(name)) return {absoluteNormal(*file)};
     if (logicalDir) {
         for (const std::string& dir : searchPath) add(fs::path(dir) / *logicalDir / name);
     } else {

@@ -5,7 +5,9 @@ names, with a message that names the mistake. Also checks results.json against G
 schema and that report.html shows the images it names.
 
 A mistake is a folder tests/mistakes/NN_lab/<name>/ that mirrors the repository (its
-shaders/NN_lab/... or labs/NN_lab/... files replace the student's) and holds expect.txt:
+shaders/NN_lab/... or labs/NN_lab/... files replace the student's) and holds expect.txt. It
+is graded as one wrong file of a whole submission: every other student file is the reference
+solution's, so only the mistake costs points. expect.txt:
     test: Lab01.NoLightFromBehind
     message: max(0, n·l)
 (one or more test/message pairs; every named test must fail and its output contain the text).
@@ -13,10 +15,10 @@ Optional lines:
     passes: Lab04.RandomMeshes      that test must still pass (a crash or a hang in one test
                                     must not cost the others)
     args: --test-timeout 3          more arguments for the grader (a hang must not take 30 s)
-    other_labs: full marks          also grade this mistake as the one wrong file of a whole
-                                    submission, every other student file the reference solution,
-                                    with every lab: every other lab must get full marks (a
-                                    mistake costs points once, in its own lab)
+    other_labs: full marks          grade every lab, not only the mistake's: every other lab
+                                    must get full marks (a mistake costs points once, in its lab)
+    remove: shaders/01_diffuse/diffuse.glsl
+                                    leave this file out of the submission (a missing file)
 """
 import argparse
 import json
@@ -90,7 +92,7 @@ def read_expectations(path):
 
 
 def read_options(path):
-    passes, extra, other_labs = [], [], False
+    passes, extra, other_labs, remove = [], [], False, []
     with open(path, encoding="utf-8") as f:
         for line in f:
             key, _, value = line.strip().partition(":")
@@ -100,7 +102,9 @@ def read_options(path):
                 extra += shlex.split(value)
             elif key == "other_labs":
                 other_labs = True
-    return passes, extra, other_labs
+            elif key == "remove":
+                remove.append(value.strip())
+    return passes, extra, other_labs, remove
 
 
 def test_key(name):
@@ -131,22 +135,28 @@ def check_mistake(where, results, expect):
             print(f"{where}: {test} still passes")
 
 
-def whole_submission(root, mistake, into):
+def whole_submission(root, mistake, into, remove):
     """Every student file from the reference solutions, then the mistake's files over them."""
     shutil.copytree(os.path.join(root, "shaders", "solutions"), os.path.join(into, "shaders"))
     solutions = os.path.join(root, "labs", "solutions")
     for lab in os.listdir(solutions):
         shutil.copytree(os.path.join(solutions, lab), os.path.join(into, "labs", lab))
     shutil.copytree(mistake, into, dirs_exist_ok=True, ignore=shutil.ignore_patterns("expect.txt"))
+    for relative in remove:
+        os.remove(os.path.join(into, relative))
 
 
-def check_other_labs(args, where, lab, folder, expect, extra, work):
+def check_mistake_folder(args, where, lab, folder, expect, work):
+    _, extra, other_labs, remove = read_options(expect)
     submission = os.path.join(work, "submission")
-    whole_submission(args.root, folder, submission)
-    results = grade(args.grader, os.path.join(work, "grade"), "--submission", submission, *extra)
+    whole_submission(args.root, folder, submission, remove)
+    only_its_lab = [] if other_labs else ["--lab", str(int(lab[:2]))]
+    results = grade(args.grader, os.path.join(work, "grade"), "--submission", submission, *only_its_lab, *extra)
     if not results:
         return
-    check_mistake(where + " (whole submission)", results, expect)
+    check_mistake(where, results, expect)
+    if not other_labs:
+        return
     labs = by_lab(results)
     for other, (score, top) in sorted(labs.items()):
         if other != lab and score != top:
@@ -191,14 +201,7 @@ def main():
             if not os.path.isfile(expect):
                 fail(f"{folder}: no expect.txt")
                 continue
-            _, extra, other_labs = read_options(expect)
-            results = grade(args.grader, os.path.join(work, "mistakes", lab, name), "--submission", folder,
-                            "--lab", str(int(lab[:2])), *extra)
-            if results:
-                check_mistake(f"{lab}/{name}", results, expect)
-            if other_labs:
-                check_other_labs(args, f"{lab}/{name}", lab, folder, expect, extra,
-                                 os.path.join(work, "whole", lab, name))
+            check_mistake_folder(args, f"{lab}/{name}", lab, folder, expect, os.path.join(work, lab, name))
 
     print(f"{len(failures)} failed" if failures else "grader checks passed")
     return 1 if failures else 0

@@ -86,10 +86,20 @@ sandbox::Program compileHarness(const std::string& base) {
     try {
         return sandbox::Program::fromFiles(base + ".vert", base + ".frag");
     } catch (const sandbox::ShaderError& e) {
+        // Lines about the harness itself go; a line that names a student file through the
+        // harness (a missing #include) keeps its point, with the harness named as ours.
+        constexpr const char* kHarnessName = "the grader's test shader";
         std::istringstream lines(e.what());
-        std::string message = "your shader does not compile:";
-        for (std::string line; std::getline(lines, line);)
-            if (line.find(harnessFolder()) == std::string::npos) message += "\n" + line;
+        std::string message = "your shader cannot be built:";
+        for (std::string line; std::getline(lines, line);) {
+            const size_t at = line.find(base);
+            if (at == std::string::npos) {
+                message += "\n" + line;
+            } else if (line.find(".glsl") != std::string::npos) {
+                const size_t end = line.find(':', at);
+                message += "\n" + line.replace(at, end == std::string::npos ? std::string::npos : end - at, kHarnessName);
+            }
+        }
         throw sandbox::ShaderError(message);
     }
 }

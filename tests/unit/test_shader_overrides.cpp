@@ -57,3 +57,16 @@ TEST_F(ShaderOverrides, StageFileAndMissingOverride) {
         EXPECT_NE(std::string(e.what()).find("missing.frag"), std::string::npos) << e.what();
     }
 }
+
+TEST_F(ShaderOverrides, AMissingOverriddenIncludeIsAnErrorNotTheProjectFile) {
+    root_.write("01_lab/student.glsl", "// starter\n");
+    root_.write("02_lab/shade.frag", "#version 330 core\n#include \"01_lab/student.glsl\"\nvoid main() {}\n");
+    setShaderOverrides({{"01_lab/student.glsl", elsewhere_ / "shaders/01_lab/student.glsl"}});
+    try {
+        preprocess("02_lab/shade.frag");
+        FAIL() << "the starter was used in place of the submission's missing file";
+    } catch (const ShaderError& e) {
+        EXPECT_NE(std::string(e.what()).find("shade.frag:2"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("student.glsl"), std::string::npos) << e.what();
+    }
+}
