@@ -66,10 +66,14 @@ private:
     fs::path path_;
 };
 
-std::string harnessFolder() {
+}  // namespace
+
+std::string scratchFolder() {
     static const ScratchFolder folder;
     return folder.str();
 }
+
+namespace {
 
 void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
@@ -154,7 +158,7 @@ std::vector<glm::vec4> evaluateGlsl(const std::vector<std::string>& includes, co
         "    vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);\n"
         "    gl_Position = vec4(2.0 * p - 1.0, 0.0, 1.0);\n}\n";
     static int harnessCount = 0;
-    const std::string base = harnessFolder() + "/harness" + std::to_string(harnessCount++);
+    const std::string base = scratchFolder() + "/harness" + std::to_string(harnessCount++);
     writeText(base + ".vert", vert);
     writeText(base + ".frag", frag.str());
     sandbox::Program program = compileHarness(base);
@@ -209,7 +213,7 @@ std::vector<ImageArtefact>& currentImages() {
                                        const sandbox::Image& yours, const sandbox::CompareOptions& options) {
     const sandbox::CompareResult r = sandbox::compareImages(expected, yours, options);
     ImageArtefact a{label, imagePath(label, "expected"), imagePath(label, "yours"), imagePath(label, "diff")};
-    const std::string out = config().outDir.empty() ? harnessFolder() : config().outDir;
+    const std::string out = config().outDir.empty() ? scratchFolder() : config().outDir;
     sandbox::writePng(out + "/" + a.expected, expected);
     sandbox::writePng(out + "/" + a.yours, yours);
     sandbox::writePng(out + "/" + a.diff, r.diff);

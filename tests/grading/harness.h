@@ -25,6 +25,9 @@ struct Config {
 void setConfig(const Config& config);
 const Config& config();
 
+// This process's scratch folder (harness shaders, student builds), removed when it exits.
+std::string scratchFolder();
+
 // The headless GL context of this process ($SANDBOX_GL, default egl), made on first use.
 sandbox::Context& glContext();
 

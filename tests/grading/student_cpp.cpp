@@ -54,30 +54,6 @@ std::vector<std::string> splitList(const std::string& list) {
     return items;
 }
 
-// <out>/.student-cpp/<pid>/ (or the temp folder's), removed when the process ends normally.
-class ScratchFolder {
-public:
-    ScratchFolder() {
-        const fs::path base = config().outDir.empty() ? fs::temp_directory_path() : fs::absolute(config().outDir);
-        path_ = base / ".student-cpp" / std::to_string(::getpid());
-        fs::create_directories(path_);
-    }
-    ~ScratchFolder() {
-        std::error_code ignored;
-        fs::remove_all(path_, ignored);
-        fs::remove(path_.parent_path(), ignored);  // only when no other process still uses it
-    }
-    std::string path() const { return path_.string(); }
-
-private:
-    fs::path path_;
-};
-
-std::string scratchFolder() {
-    static const ScratchFolder folder;
-    return folder.path();
-}
-
 std::string readWholeFile(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
