@@ -26,8 +26,10 @@
 #include "blinn_phong_oracle.h"
 #include "core/error.h"
 #include "function_check.h"
+#include "graded_support.h"
 #include "geometry/mesh.h"
 #include "harness.h"
+#include "likely_mistake.h"
 #include "registry.h"
 #include "scene/camera_uniforms.h"
 #include "scene/panels.h"
@@ -285,40 +287,14 @@ void addCase(Random& random, ShadingInputs& in, const glm::vec3& a, const glm::v
 
 // ---------------------------------------------------------------- likely mistakes
 
-// A typical wrong formula, and what it means in the lecture's words.
-struct Suspect {
-    std::string mistake;
-    std::function<glm::vec3(const GpuCase&)> formula;
-};
-// A suspect must explain this share of the wrong results (edge cases may differ).
-constexpr float kExplainedShare = 0.9f;
-
-// matchesOracle, with the suspect that explains the most of the wrong results (at least
-// kExplainedShare of them) named first.
-::testing::AssertionResult matchesOracleOrSuspect(FunctionCheck check, const std::vector<Suspect>& suspects,
+// The shared suspects machinery (likely_mistake.h), with the winner among the wrong results.
+using Suspect = graded::Suspect<GpuCase>;
+::testing::AssertionResult matchesOracleOrSuspect(const FunctionCheck& check, const std::vector<Suspect>& suspects,
                                                   const std::vector<GpuCase>& cases,
                                                   const std::vector<glm::vec4>& got) {
-    std::vector<size_t> wrong;
-    for (size_t i = 0; i < cases.size(); ++i)
-        if (!finite(got[i]) || !closeEnough(check.expected(cases[i]), got[i], check.relativeTolerance))
-            wrong.push_back(i);
-    size_t best = 0;
-    for (const Suspect& s : suspects) {
-        size_t explained = 0;
-        for (size_t i : wrong)
-            explained += closeEnough(glm::vec4(s.formula(cases[i]), 0.0f), got[i], check.relativeTolerance);
-        if (explained > best && explained >= kExplainedShare * float(wrong.size())) {
-            best = explained;
-            check.hint = "Likely mistake: " + s.mistake + "\n" + check.hint;
-        }
-    }
-    return matchesOracle(check, cases, got);
+    return graded::matchesOracleOrSuspect(check, suspects, cases, got, graded::MostOf::WrongResults);
 }
-
-// Fails with the message alone, the student's feedback.
-void expectOk(const ::testing::AssertionResult& result) {
-    if (!result) ADD_FAILURE() << result.message();
-}
+using graded::expectOk;
 
 // The hints the shading functions share.
 const std::string kWorldSpace =
@@ -576,7 +552,7 @@ struct RenderSuspect {
         size_t explained = 0;
         for (const Hit* h : wrong)
             explained += within(rgb(image, origin.x + h->x, origin.y + h->y), level(s.shading(scene, *h)), kRounding);
-        if (explained > best && explained >= kExplainedShare * float(wrong.size()))
+        if (explained > best && explained >= graded::kExplainedShare * float(wrong.size()))
             best = explained, likely = s.mistake;
     }
     if (!likely.empty()) failure << "\nLikely mistake: " << likely;
