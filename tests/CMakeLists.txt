@@ -46,11 +46,16 @@ target_link_libraries(unit_tests PRIVATE grading_results)
 file(GLOB grader_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/grading/grader_main.cpp"
                                            "${CMAKE_CURRENT_SOURCE_DIR}/grading/harness.cpp"
                                            "${CMAKE_CURRENT_SOURCE_DIR}/grading/student_cpp.cpp"
-                                           "${CMAKE_CURRENT_SOURCE_DIR}/graded/*.cpp")
+                                           "${CMAKE_CURRENT_SOURCE_DIR}/graded/*.cpp"
+                                           "${CMAKE_CURRENT_SOURCE_DIR}/graded/public/*.cpp")
 # graded/probes/ holds the mains the grader builds with a student's C++ at grading time
 # (grading/student_cpp.h); they are never part of the grader itself.
 list(FILTER grader_sources EXCLUDE REGEX "/graded/probes/")
 add_executable(grader ${grader_sources})
+# The folder decides a graded test's visibility (grading/registry.h).
+file(GLOB public_graded_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/graded/public/*.cpp")
+set_source_files_properties(${public_graded_sources} PROPERTIES COMPILE_DEFINITIONS GRADED_PUBLIC_TEST)
+target_include_directories(grader PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/graded")
 # The compiler and glm the grader builds a student's C++ with: the project's own. glm's
 # directories that the compiler searches anyway are left out (-isystem /usr/include breaks
 # the C++ library's #include_next).

@@ -37,7 +37,7 @@ constexpr int kExitGraderFailed = 1;
 struct Arguments {
     std::vector<int> labs;
     std::string submission, out = "out/grade", childReport, gl;
-    bool solution = false, brief = false;
+    bool solution = false, brief = false, publicOnly = false;
     double testSeconds = kDefaultTestSeconds;
 };
 
@@ -75,10 +75,11 @@ Arguments parseArguments(int argc, char** argv) {
         else if (arg == "--out") a.out = value();
         else if (arg == "--gl") a.gl = value();
         else if (arg == "--brief") a.brief = true;
+        else if (arg == "--public") a.publicOnly = true;
         else if (arg == "--test-timeout") a.testSeconds = std::atof(value().c_str());
         else if (arg == "--child") a.childReport = value();
         else if (arg.rfind("--gtest_", 0) == 0) continue;  // for the child's GoogleTest
-        else throw sandbox::UsageError(arg + ": unknown option (grader [--lab N]... [--submission DIR] [--solution] [--out DIR] [--gl B] [--brief] [--test-timeout S])");
+        else throw sandbox::UsageError(arg + ": unknown option (grader [--lab N]... [--submission DIR] [--solution] [--out DIR] [--gl B] [--brief] [--public] [--test-timeout S])");
     }
     if (a.solution && !a.submission.empty()) throw sandbox::UsageError("--solution and --submission: give one or the other");
     if (a.testSeconds <= 0) throw sandbox::UsageError("--test-timeout: expected seconds > 0");
@@ -169,9 +170,17 @@ std::string describeEnd(const sandbox::ProcessResult& p, double testSeconds) {
     return "stopped with exit code " + std::to_string(p.exitCode);
 }
 
+// The lab's graded tests; with --public (a student's check) only the public ones.
+std::vector<GradedTestInfo> testsToRun(int lab, const Arguments& a) {
+    std::vector<GradedTestInfo> tests;
+    for (const GradedTestInfo& t : gradedTestsOfLab(lab))
+        if (!a.publicOnly || t.visibility == Visibility::Public) tests.push_back(t);
+    return tests;
+}
+
 LabResult gradeLab(int lab, const Arguments& a, const std::string& self) {
     LabResult result{lab, labName(lab), {}};
-    std::vector<GradedTestInfo> remaining = gradedTestsOfLab(lab);
+    std::vector<GradedTestInfo> remaining = testsToRun(lab, a);
     std::map<std::string, TestResult> done;
     const std::string reportPath = fs::absolute(a.out).string() + "/.child-" + std::to_string(lab) + ".txt";
     while (!remaining.empty()) {
@@ -212,7 +221,7 @@ LabResult gradeLab(int lab, const Arguments& a, const std::string& self) {
         remaining = next;
     }
     fs::remove(reportPath);
-    for (const GradedTestInfo& t : gradedTestsOfLab(lab)) {
+    for (const GradedTestInfo& t : testsToRun(lab, a)) {
         TestResult r = done.count(t.fullName()) ? done[t.fullName()] : TestResult{t, false, "not run", {}};
         r.test = t;
         result.tests.push_back(r);

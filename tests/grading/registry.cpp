@@ -12,11 +12,11 @@ std::vector<GradedTestInfo>& tests() {
 constexpr const char* kSuitePrefix = "Lab";
 }  // namespace
 
-bool registerGradedTest(const char* suite, const char* name, int points) {
+bool registerGradedTest(const char* suite, const char* name, int points, Visibility visibility) {
     const std::string s = suite;
     if (s.rfind(kSuitePrefix, 0) != 0 || s.size() <= 3)
         throw std::logic_error("graded test suite '" + s + "' must be named LabNN");
-    tests().push_back({s, name, std::stoi(s.substr(3)), points});
+    tests().push_back({s, name, std::stoi(s.substr(3)), points, visibility});
     return true;
 }
 

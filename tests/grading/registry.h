@@ -5,6 +5,12 @@
 //
 // A test scores its points when it passes and 0 otherwise; its failure messages are the
 // student's feedback, so they speak the lecture's words.
+//
+// Public or hidden is decided by the file's folder: a test in tests/graded/public/ is public
+// (it ships in the handout and runs in a student's ./sandbox check; CMake compiles that
+// folder with GRADED_PUBLIC_TEST); every other graded test is hidden (the instructor's grade
+// only; in results.json, visible to students after the grades are published). A public test
+// must not need the reference solutions or a C++ oracle of a formula the student writes.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -12,21 +18,31 @@
 
 namespace grading {
 
+enum class Visibility { Hidden, Public };
+
 struct GradedTestInfo {
     std::string suite;  // "Lab01"
     std::string name;   // "NoLightFromBehind"
     int lab = 0;        // 1
     int points = 0;
+    Visibility visibility = Visibility::Hidden;
     std::string fullName() const { return suite + "." + name; }
 };
 
-bool registerGradedTest(const char* suite, const char* name, int points);
+bool registerGradedTest(const char* suite, const char* name, int points, Visibility visibility);
 const std::vector<GradedTestInfo>& gradedTests();  // in registration order
 std::vector<GradedTestInfo> gradedTestsOfLab(int lab);
 std::vector<int> gradedLabs();  // lab numbers that have tests, ascending
 
 }  // namespace grading
 
-#define GRADED_TEST(Suite, Name, Points)                                                          \
-    static const bool kGraded_##Suite##_##Name = ::grading::registerGradedTest(#Suite, #Name, Points); \
+#ifdef GRADED_PUBLIC_TEST
+#define GRADED_TEST_VISIBILITY ::grading::Visibility::Public
+#else
+#define GRADED_TEST_VISIBILITY ::grading::Visibility::Hidden
+#endif
+
+#define GRADED_TEST(Suite, Name, Points)                                                              \
+    static const bool kGraded_##Suite##_##Name =                                                      \
+        ::grading::registerGradedTest(#Suite, #Name, Points, GRADED_TEST_VISIBILITY);                 \
     TEST(Suite, Name)

@@ -177,7 +177,8 @@ std::string gradescopeJson(const std::vector<LabResult>& labs, double seconds) {
                   << ", \"score\": " << t.score() << ", \"max_score\": " << t.test.points
                   << ", \"status\": " << jsonString(t.passed ? "passed" : "failed")
                   << ", \"output\": " << jsonString(t.passed ? "passed" : t.message)
-                  << ", \"tags\": [" << jsonString(lab.labName) << "], \"visibility\": \"visible\"}";
+                  << ", \"tags\": [" << jsonString(lab.labName) << "], \"visibility\": "
+                  << jsonString(t.test.visibility == Visibility::Public ? "visible" : "after_published") << "}";
             first = false;
         }
     }
