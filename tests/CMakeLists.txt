@@ -46,6 +46,9 @@ target_link_libraries(unit_tests PRIVATE grading_results)
 file(GLOB grader_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/grading/grader_main.cpp"
                                            "${CMAKE_CURRENT_SOURCE_DIR}/grading/harness.cpp"
                                            "${CMAKE_CURRENT_SOURCE_DIR}/grading/student_cpp.cpp"
+                                           "${CMAKE_CURRENT_SOURCE_DIR}/grading/containment.cpp"
+                                           "${CMAKE_CURRENT_SOURCE_DIR}/grading/gl_worker.cpp"
+                                           "${CMAKE_CURRENT_SOURCE_DIR}/grading/worker_protocol.cpp"
                                            "${CMAKE_CURRENT_SOURCE_DIR}/graded/*.cpp"
                                            "${CMAKE_CURRENT_SOURCE_DIR}/graded/public/*.cpp")
 # graded/probes/ holds the mains the grader builds with a student's C++ at grading time
@@ -68,7 +71,9 @@ list(JOIN grader_glm_includes "|" grader_glm_includes)  # a ';' would split the 
 target_compile_definitions(grader PRIVATE
   SANDBOX_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
   SANDBOX_GLM_INCLUDE_DIRS="${grader_glm_includes}")
-target_link_libraries(grader PRIVATE grading_results sandbox_common GTest::gtest)
+# Student code runs contained (grading/containment.h): bubblewrap at run time, libseccomp here.
+pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)
+target_link_libraries(grader PRIVATE grading_results sandbox_common GTest::gtest PkgConfig::SECCOMP)
 target_include_directories(grader PRIVATE "${CMAKE_SOURCE_DIR}/labs")
 foreach(lab IN LISTS lab_targets)
   target_link_libraries(grader PRIVATE lab_${lab})

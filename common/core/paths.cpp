@@ -22,7 +22,18 @@ std::vector<std::string>& overlays() {
     static std::vector<std::string> dirs;
     return dirs;
 }
+std::vector<std::string>& includeRootList() {
+    static std::vector<std::string> dirs;
+    return dirs;
+}
 }  // namespace
+
+void setIncludeRoots(const std::vector<std::string>& dirs) {
+    std::vector<std::string> canonical;
+    for (const std::string& d : dirs) canonical.push_back(std::filesystem::weakly_canonical(d).string());
+    includeRootList() = canonical;
+}
+const std::vector<std::string>& includeRoots() { return includeRootList(); }
 
 std::string sourceRoot() {
     if (const char* env = std::getenv("SANDBOX_ROOT"); env && *env) return env;

@@ -23,6 +23,11 @@ std::vector<std::string> shaderSearchPath();  // overlays, then shaderRoot()
 // to take one lab's student files from a submission and every other lab's from the solutions.
 void setShaderOverrides(const std::map<std::string, std::string>& files);
 std::optional<std::string> shaderOverride(const std::string& relative);
+// Folders an #include may reach (empty: any). The grader's GL worker gives the student's files
+// and the framework's shader folders: a student's #include then names a file by a relative
+// name without "..", and no reference solution or other file outside them, even by a link.
+void setIncludeRoots(const std::vector<std::string>& dirs);
+const std::vector<std::string>& includeRoots();
 // The root-relative names of the student files: exactly the files in shaders/solutions/.
 std::vector<std::string> studentFiles();
 // The first existing <dir>/<relative> along shaderSearchPath(); if none exists,

@@ -11,18 +11,99 @@
 #include <cstring>
 #include <stdexcept>
 
+extern char** environ;
+
 namespace sandbox {
 namespace {
 
 constexpr int kPollMs = 20;
-constexpr size_t kReadChunk = 4096;
+constexpr size_t kReadChunk = 65536;
+constexpr int kExitCannotStart = 127;
 
-// Reads what is available on fd into text; returns false at end of file.
-bool drain(int fd, std::string& text) {
+// Reads what is available on fd into text, keeping at most `limit` bytes; returns false at
+// end of file.
+bool drain(int fd, std::string& text, std::size_t limit, bool& cut) {
     char buffer[kReadChunk];
     const ssize_t n = read(fd, buffer, sizeof buffer);
-    if (n > 0) text.append(buffer, size_t(n));
-    return n > 0 || (n < 0 && errno == EINTR);
+    if (n > 0) {
+        const std::size_t keep = text.size() < limit ? std::min(limit - text.size(), std::size_t(n)) : 0;
+        text.append(buffer, keep);
+        if (keep < std::size_t(n)) cut = true;
+    }
+    return n > 0 || (n < 0 && (errno == EINTR || errno == EAGAIN));
+}
+
+void killGroup(pid_t pid) { kill(-pid, SIGKILL); }
+
+struct Pipe {
+    int read = -1, write = -1;
+    Pipe() {
+        int fds[2];
+        if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("runProcess: pipe failed");
+        read = fds[0];
+        write = fds[1];
+    }
+};
+
+// Everything the child needs, prepared before fork: after fork only async-signal-safe calls.
+struct Exec {
+    std::vector<std::string> argv, env;
+    std::vector<char*> argvPointers, envPointers;
+    Exec(const std::vector<std::string>& args, const ProcessOptions& options) : argv(args) {
+        std::map<std::string, std::string> vars;
+        if (!options.clearEnv)
+            for (char** e = environ; *e; ++e) {
+                const std::string entry = *e;
+                const size_t eq = entry.find('=');
+                if (eq != std::string::npos) vars[entry.substr(0, eq)] = entry.substr(eq + 1);
+            }
+        for (const auto& [name, value] : options.setEnv) vars[name] = value;
+        for (const auto& name : options.unsetEnv) vars.erase(name);
+        for (const auto& [name, value] : vars) env.push_back(name + "=" + value);
+        for (auto& a : argv) argvPointers.push_back(a.data());
+        argvPointers.push_back(nullptr);
+        for (auto& e : env) envPointers.push_back(e.data());
+        envPointers.push_back(nullptr);
+    }
+};
+
+void childFail(const char* what, const char* detail) {
+    (void)!write(STDERR_FILENO, what, std::strlen(what));
+    if (detail) {
+        (void)!write(STDERR_FILENO, ": ", 2);
+        (void)!write(STDERR_FILENO, detail, std::strlen(detail));
+    }
+    (void)!write(STDERR_FILENO, "\n", 1);
+    _exit(kExitCannotStart);
+}
+
+// Forks the child with its stdin from `in` (or /dev/null), stdout and stderr into the pipes.
+pid_t start(const std::vector<std::string>& argv, const ProcessOptions& options, int in, const Pipe& out,
+            const Pipe& err) {
+    if (argv.empty()) throw std::runtime_error("runProcess: no program given");
+    Exec exec(argv, options);
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("runProcess: fork failed");
+    if (pid != 0) return pid;
+    setpgid(0, 0);  // its own group, so a time-out kills its children too
+    if (in < 0) in = open("/dev/null", O_RDONLY);
+    dup2(in, STDIN_FILENO);
+    dup2(out.write, STDOUT_FILENO);
+    dup2(err.write, STDERR_FILENO);
+    const char* why = nullptr;
+    if (options.inChild && !options.inChild(why)) childFail("cannot start the program", why);
+    execve(exec.argvPointers[0], exec.argvPointers.data(), exec.envPointers.data());
+    childFail(exec.argvPointers[0], std::strerror(errno));
+    return -1;
+}
+
+void setResult(ProcessResult& result, int status) {
+    if (WIFEXITED(status)) {
+        result.exited = true;
+        result.exitCode = WEXITSTATUS(status);
+    } else if (WIFSIGNALED(status)) {
+        result.signal = WTERMSIG(status);
+    }
 }
 
 }  // namespace
@@ -39,46 +120,26 @@ std::string ProcessResult::describe(double timeoutSeconds) const {
 }
 
 ProcessResult runProcess(const std::vector<std::string>& argv, const ProcessOptions& options) {
-    if (argv.empty()) throw std::runtime_error("runProcess: no program given");
-    int outPipe[2], errPipe[2];
-    if (pipe(outPipe) != 0 || pipe(errPipe) != 0) throw std::runtime_error("runProcess: pipe failed");
-
-    const pid_t pid = fork();
-    if (pid < 0) throw std::runtime_error("runProcess: fork failed");
-    if (pid == 0) {
-        setpgid(0, 0);  // its own group, so a time-out kills its children too
-        dup2(outPipe[1], STDOUT_FILENO);
-        dup2(errPipe[1], STDERR_FILENO);
-        close(outPipe[0]);
-        close(errPipe[0]);
-        for (const auto& [name, value] : options.setEnv) setenv(name.c_str(), value.c_str(), 1);
-        for (const auto& name : options.unsetEnv) unsetenv(name.c_str());
-        std::vector<char*> args;
-        for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-        args.push_back(nullptr);
-        execv(args[0], args.data());
-        const std::string message = "cannot run " + argv[0] + ": " + std::strerror(errno) + "\n";
-        (void)!write(STDERR_FILENO, message.data(), message.size());
-        _exit(127);
-    }
-    close(outPipe[1]);
-    close(errPipe[1]);
+    Pipe out, err;
+    const pid_t pid = start(argv, options, -1, out, err);
+    close(out.write);
+    close(err.write);
+    const auto killTree = options.killTree ? options.killTree : killGroup;
 
     ProcessResult result;
     const auto deadline =
         std::chrono::steady_clock::now() + std::chrono::duration<double>(options.timeoutSeconds);
-    pollfd fds[2] = {{outPipe[0], POLLIN, 0}, {errPipe[0], POLLIN, 0}};
+    pollfd fds[2] = {{out.read, POLLIN, 0}, {err.read, POLLIN, 0}};
     int open = 2;
     while (open > 0) {
         if (std::chrono::steady_clock::now() > deadline) {
-            kill(-pid, SIGKILL);
             result.timedOut = true;
             break;
         }
         if (poll(fds, 2, kPollMs) <= 0) continue;
         for (int i = 0; i < 2; ++i) {
             if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
-            if (!drain(fds[i].fd, i == 0 ? result.out : result.err)) {
+            if (!drain(fds[i].fd, i == 0 ? result.out : result.err, options.maxOutputBytes, result.outputCut)) {
                 close(fds[i].fd);
                 fds[i].fd = -1;
                 --open;
@@ -91,22 +152,61 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const ProcessOpti
         const pid_t done = waitpid(pid, &status, WNOHANG);
         if (done == pid) break;
         if (std::chrono::steady_clock::now() > deadline) {
-            kill(-pid, SIGKILL);
             result.timedOut = true;
             break;
         }
         usleep(kPollMs * 1000);
     }
+    killTree(pid);  // what it left behind, too
     if (result.timedOut) waitpid(pid, &status, 0);
     for (const pollfd& f : fds)
         if (f.fd >= 0) close(f.fd);
-    if (!result.timedOut && WIFEXITED(status)) {
-        result.exited = true;
-        result.exitCode = WEXITSTATUS(status);
-    } else if (WIFSIGNALED(status)) {
-        result.signal = WTERMSIG(status);
-    }
+    if (!result.timedOut) setResult(result, status);
+    else if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
     return result;
+}
+
+ChildProcess::ChildProcess(const std::vector<std::string>& argv, const ProcessOptions& options)
+    : maxOutputBytes_(options.maxOutputBytes), killTree_(options.killTree ? options.killTree : killGroup) {
+    Pipe in, out, err;
+    pid_ = start(argv, options, in.read, out, err);
+    close(in.read);
+    close(out.write);
+    close(err.write);
+    in_ = in.write;
+    out_ = out.read;
+    err_ = err.read;
+    fcntl(err_, F_SETFL, fcntl(err_, F_GETFL) | O_NONBLOCK);
+}
+
+ChildProcess::~ChildProcess() { end(); }
+
+const std::string& ChildProcess::readErr() {
+    bool cut = false;
+    for (;;) {
+        pollfd p{err_, POLLIN, 0};
+        if (err_ < 0 || poll(&p, 1, 0) <= 0 || !(p.revents & (POLLIN | POLLHUP | POLLERR))) break;
+        if (!drain(err_, errText_, maxOutputBytes_, cut)) {
+            close(err_);
+            err_ = -1;
+        }
+    }
+    return errText_;
+}
+
+ProcessResult ChildProcess::end() {
+    if (ended_) return result_;
+    ended_ = true;
+    int status = 0;
+    const bool gone = waitpid(pid_, &status, WNOHANG) == pid_;
+    killTree_(pid_);
+    if (!gone) waitpid(pid_, &status, 0);
+    setResult(result_, status);
+    readErr();
+    result_.err = errText_;
+    for (int* fd : {&in_, &out_, &err_})
+        if (*fd >= 0) close(*fd), *fd = -1;
+    return result_;
 }
 
 }  // namespace sandbox

@@ -190,6 +190,26 @@ Program::Handle::~Handle() {
 
 // --- building -----------------------------------------------------------------------------
 
+namespace {
+ProgramObserver& observer() {
+    static ProgramObserver o;
+    return o;
+}
+std::uint64_t& currentSerial() {
+    static std::uint64_t serial = 0;
+    return serial;
+}
+std::uint64_t nextSerial() {
+    static std::uint64_t serial = 0;
+    return ++serial;
+}
+}  // namespace
+
+void setProgramObserver(ProgramObserver o) {
+    observer() = std::move(o);
+    currentSerial() = 0;
+}
+
 Program Program::fromFiles(const std::string& vertexPath, const std::string& fragmentPath) {
     Program program;
     program.vertexPath_ = absoluteShaderPath(vertexPath);
@@ -197,12 +217,28 @@ Program Program::fromFiles(const std::string& vertexPath, const std::string& fra
     std::vector<ShaderSource> sources;
     std::string warnings;
     program.handle_ = Handle(build(program.vertexPath_, program.fragmentPath_, sources, warnings));
+    program.serial_ = nextSerial();
     program.watch(sources);
+    if (observer().built) observer().built(program.files());
     printWarnings(warnings);
     return program;
 }
 
-void Program::use() const { glUseProgram(handle_.id); }
+std::vector<std::string> Program::files() const {
+    std::vector<std::string> paths;
+    for (const WatchedFile& f : watched_) paths.push_back(f.path);
+    return paths;
+}
+
+void Program::makeCurrent() const {
+    if (serial_ != currentSerial()) {
+        currentSerial() = serial_;
+        if (observer().current) observer().current(files());
+    }
+    glUseProgram(handle_.id);
+}
+
+void Program::use() const { makeCurrent(); }
 
 std::string Program::label() const {
     return displayPath(vertexPath_) + ", " + displayPath(fragmentPath_);
@@ -254,7 +290,7 @@ GLint Program::prepare(const std::string& name, ValueKind kind) const {
         uniform.warnedType = true;
         return -1;
     }
-    glUseProgram(handle_.id);
+    makeCurrent();
     return uniform.location;
 }
 
@@ -324,6 +360,7 @@ bool Program::reload() {
     std::string warnings;
     try {
         handle_ = Handle(build(vertexPath_, fragmentPath_, sources, warnings));
+        serial_ = nextSerial();
     } catch (const ShaderError& error) {
         watch(sources);  // the same broken files are not rebuilt (nor reported) again
         lastError_ = error.what();

@@ -3,7 +3,9 @@
 // that name the file and line the student wrote, uniform setters that warn instead of
 // failing silently, and hot reload.
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -15,6 +17,16 @@
 namespace sandbox {
 
 struct ShaderSource;
+
+// Told of every program built and of every change of the current program, with the files
+// (stage files and includes) of that program. The grader's GL worker uses it to refuse a
+// student file that timed out earlier (`built` may throw ShaderError) and to know which files
+// a hang is in (GL runs a program's draws by the next change or read-back at the latest).
+struct ProgramObserver {
+    std::function<void(const std::vector<std::string>& files)> built;
+    std::function<void(const std::vector<std::string>& files)> current;
+};
+void setProgramObserver(ProgramObserver observer);
 
 class Program {
 public:
@@ -98,6 +110,8 @@ private:
     // The location to pass to glUniform*, or -1 (after a first-time warning) when the
     // value cannot be set. Makes the program current.
     GLint prepare(const std::string& name, ValueKind kind) const;
+    void makeCurrent() const;  // glUseProgram, telling the observer of a change
+    std::vector<std::string> files() const;
     void warn(const std::string& message) const;
     std::string label() const;  // "shaders/a.vert, shaders/a.frag"
     // Records the modification times of the stage files and of every file in `sources`.
@@ -105,6 +119,7 @@ private:
     bool filesChanged() const;
 
     Handle handle_;
+    std::uint64_t serial_ = 0;  // unique per build, unlike GL names, which are reused
     std::string vertexPath_, fragmentPath_;  // as resolved, absolute
     mutable std::unordered_map<std::string, Uniform> uniforms_;  // cache, reset on reload
     std::vector<WatchedFile> watched_;

@@ -153,6 +153,7 @@ private:
     void include(size_t includerIndex, int lineNo, const std::string& name) {
         sawInclude_ = true;
         const std::string includer = out_.files[includerIndex];
+        refuseEscapingName(includer, lineNo, name);
         const std::vector<std::string> candidates = includeCandidates(includer, name);
         const auto found = std::find_if(candidates.begin(), candidates.end(),
                                         [](const std::string& c) { return fs::is_regular_file(c); });
@@ -163,6 +164,7 @@ private:
                           "cannot include \"" + name + "\": no such file in " + folderList(candidates));
         }
         const std::string key = identity(*found);
+        refuseOutsideRoots(includer, lineNo, name, key);
         const auto cycleStart = std::find_if(open_.begin(), open_.end(),
                                              [&](const OpenFile& f) { return f.identity == key; });
         if (cycleStart != open_.end()) {
@@ -180,6 +182,27 @@ private:
         emitLineDirective(1, index);
         pasteFile(index);
         emitLineDirective(lineNo + 1, includerIndex);
+    }
+
+    // With include roots (the grader's), a name is relative and stays below its folder.
+    static void refuseEscapingName(const std::string& includer, int lineNo, const std::string& name) {
+        if (includeRoots().empty()) return;
+        const fs::path p(name);
+        bool up = false;
+        for (const fs::path& part : p) up = up || part == "..";
+        if (p.is_absolute() || up)
+            throw errorAt(includer, lineNo, "cannot include \"" + name + "\": name a file of your lab's folder or "
+                                            "of the framework (e.g. \"common/shading_inputs.glsl\"), without an "
+                                            "absolute path or \"..\"");
+    }
+    // ... and the file found (links followed) lies inside one of the roots.
+    static void refuseOutsideRoots(const std::string& includer, int lineNo, const std::string& name,
+                                   const std::string& canonical) {
+        if (includeRoots().empty()) return;
+        for (const std::string& root : includeRoots())
+            if (relativeInside(canonical, root)) return;
+        throw errorAt(includer, lineNo, "cannot include \"" + name + "\": that file is outside your files and the "
+                                        "framework's shaders (a link out of them counts as outside)");
     }
 
     // Makes the driver number the next line `nextLine` of file `index`.

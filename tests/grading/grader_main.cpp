@@ -4,6 +4,7 @@
 // costs only the test that was running: the parent starts a new child for the tests left.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -18,7 +19,9 @@
 
 #include "app/lab_registry.h"
 #include "core/error.h"
+#include "containment.h"
 #include "core/paths.h"
+#include "gl_worker.h"
 #include "harness.h"
 #include "process/process.h"
 #include "registry.h"
@@ -36,7 +39,7 @@ constexpr int kExitGraderFailed = 1;
 
 struct Arguments {
     std::vector<int> labs;
-    std::string submission, out = "out/grade", childReport, gl;
+    std::string submission, out = "out/grade", childReport, gl, recordReferences;
     bool solution = false, brief = false, publicOnly = false;
     double testSeconds = kDefaultTestSeconds;
 };
@@ -76,12 +79,17 @@ Arguments parseArguments(int argc, char** argv) {
         else if (arg == "--gl") a.gl = value();
         else if (arg == "--brief") a.brief = true;
         else if (arg == "--public") a.publicOnly = true;
+        else if (arg == "--record-references") a.recordReferences = fs::absolute(value()).string();
         else if (arg == "--test-timeout") a.testSeconds = std::atof(value().c_str());
         else if (arg == "--child") a.childReport = value();
         else if (arg.rfind("--gtest_", 0) == 0) continue;  // for the child's GoogleTest
-        else throw sandbox::UsageError(arg + ": unknown option (grader [--lab N]... [--submission DIR] [--solution] [--out DIR] [--gl B] [--brief] [--public] [--test-timeout S])");
+        else throw sandbox::UsageError(arg + ": unknown option (grader [--lab N]... [--submission DIR] [--solution] [--out DIR] [--gl B] [--brief] [--public] [--test-timeout S] [--record-references DIR])");
     }
     if (a.solution && !a.submission.empty()) throw sandbox::UsageError("--solution and --submission: give one or the other");
+    if (a.solution && !haveReferenceSolutions())
+        throw sandbox::UsageError("--solution: the reference solutions are not in the handout (shaders/solutions/ "
+                                  "is missing); grade your own work with ./sandbox check N");
+    if (!a.recordReferences.empty() && !a.solution) throw sandbox::UsageError("--record-references needs --solution");
     if (a.testSeconds <= 0) throw sandbox::UsageError("--test-timeout: expected seconds > 0");
     if (a.labs.empty()) a.labs = gradedLabs();
     return a;
@@ -147,8 +155,11 @@ private:
 };
 
 int runChild(int argc, char** argv, const Arguments& a) {
+    // What a student's code started and left comes to this process, which reaps it (containment.cpp).
+    prctl(PR_SET_CHILD_SUBREAPER, 1);
     ::testing::InitGoogleTest(&argc, argv);
-    setConfig({a.labs.front(), a.submission, a.solution, a.out});
+    setConfig({a.labs.front(), a.submission, a.solution, a.out, a.recordReferences});
+    startWorkerBeforeTests();
     auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
     delete listeners.Release(listeners.default_result_printer());
     listeners.Append(new ReportingListener(a.childReport, a.testSeconds));
@@ -192,10 +203,12 @@ LabResult gradeLab(int lab, const Arguments& a, const std::string& self) {
                                          "--gtest_filter=" + filter};
         if (!a.submission.empty()) args.insert(args.end(), {"--submission", a.submission});
         if (a.solution) args.push_back("--solution");
+        if (!a.recordReferences.empty()) args.insert(args.end(), {"--record-references", a.recordReferences});
         sandbox::ProcessOptions options;
         options.timeoutSeconds = kChildStartSeconds + a.testSeconds * double(remaining.size());
         if (!a.gl.empty()) options.setEnv["SANDBOX_GL"] = a.gl;
         const sandbox::ProcessResult p = sandbox::runProcess(args, options);
+        endJailedProcesses();  // whatever the child's jails left, before its report is read
 
         std::ifstream in(reportPath);
         const ChildReport report = parseChildReport(std::string(std::istreambuf_iterator<char>(in), {}));
@@ -235,14 +248,26 @@ void writeFile(const std::string& path, const std::string& text) {
     if (!out) throw sandbox::FileError(path + ": cannot write");
 }
 
+// dropped-user: what student code must not read is made unreadable to its users.
+void protectGraderFiles(const Arguments& a, const std::string& self) {
+    const std::string root = sandbox::sourceRoot();
+    grading::protectSecrets({root + "/shaders/solutions", root + "/labs/solutions", root + "/tests", root + "/.git",
+                             fs::path(self).parent_path().parent_path().string(), fs::absolute(a.out).string()});
+}
+
 int runParent(const Arguments& a, const std::string& self) {
     const auto start = std::chrono::steady_clock::now();
     fs::create_directories(a.out + "/images");
+    const Containment level = containment();
+    jailUid(Role::GlWorker);  // leases this run's users; the children inherit them
+    protectGraderFiles(a, self);
     std::vector<LabResult> labs;
     for (int lab : a.labs) labs.push_back(gradeLab(lab, a, self));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    endJailedProcesses();
     printTable(std::cout, labs, a.brief);
-    writeFile(a.out + "/results.json", gradescopeJson(labs, seconds));
+    std::cout << "\ncontainment: " << describeContainment(level) << "\n";
+    writeFile(a.out + "/results.json", gradescopeJson(labs, seconds, containmentName(level), describeContainment(level)));
     writeFile(a.out + "/junit.xml", junitXml(labs));
     writeFile(a.out + "/report.html", htmlReport(labs));
     std::cout << "\nwrote " << a.out << "/results.json, junit.xml, report.html (" << std::fixed
@@ -254,6 +279,7 @@ int runParent(const Arguments& a, const std::string& self) {
 
 int main(int argc, char** argv) {
     try {
+        if (argc == 3 && std::string(argv[1]) == "--gl-worker") return runGlWorker(argv[2]);
         const Arguments a = parseArguments(argc, argv);
         if (!a.childReport.empty()) return runChild(argc, argv, a);
         return runParent(a, fs::canonical("/proc/self/exe").string());

@@ -1,6 +1,10 @@
 #include "harness.h"
 
+#include <sys/time.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -15,7 +19,9 @@
 #include "core/paths.h"
 #include "framebuffer/framebuffer.h"
 #include "gl/gl.h"
+#include "gl_worker.h"
 #include "shader/program.h"
+#include "shader/source.h"
 
 namespace fs = std::filesystem;
 
@@ -31,10 +37,17 @@ Config& mutableConfig() {
     return c;
 }
 
-int labOfStudentFile(const std::string& relative) {
-    // "01_diffuse/diffuse.glsl" -> 1
-    return std::atoi(relative.substr(0, relative.find('_')).c_str());
+Shaders& side() {
+    static Shaders which = Shaders::Student;
+    return which;
 }
+
+// Left of a test's time for the test to report a hang itself, before its alarm ends the process.
+constexpr double kReportMarginSeconds = 0.5;
+constexpr double kMinRunSeconds = 0.1;
+// Time limits are rounded down to this, so that messages read "timed out after 2.5 s".
+constexpr double kLimitResolutionSeconds = 0.1;
+constexpr const char* kReferenceImages = "tests/graded/reference-images";
 
 // A float texture of one input per case, row by row.
 GLuint uploadInputs(const std::vector<GpuCase>& cases, int which, int width, int height) {
@@ -125,22 +138,55 @@ sandbox::Context& glContext() {
     return *context;
 }
 
-void useShaders(Shaders which) {
-    const std::string solutions = sandbox::sourceRoot() + "/shaders/solutions/";
-    const Config& c = config();
-    std::map<std::string, std::string> overrides;
-    for (const std::string& f : sandbox::studentFiles()) {
-        const bool underTest = which == Shaders::Student && labOfStudentFile(f) == c.lab && !c.solution;
-        if (!underTest) overrides[f] = solutions + f;
-        else if (!c.submission.empty()) overrides[f] = c.submission + "/shaders/" + f;
-        else overrides[f] = sandbox::sourceRoot() + "/shaders/" + f;
+int labOfStudentFile(const std::string& relative) { return std::atoi(relative.substr(0, relative.find('_')).c_str()); }
+
+double secondsForStudentCode() {
+    itimerval timer{};
+    if (getitimer(ITIMER_REAL, &timer) != 0) return kStudentRunSeconds;
+    const double left = double(timer.it_value.tv_sec) + 1e-6 * double(timer.it_value.tv_usec);
+    if (left <= 0.0) return kStudentRunSeconds;
+    const double limit = std::floor((left - kReportMarginSeconds) / kLimitResolutionSeconds) * kLimitResolutionSeconds;
+    return std::max(kMinRunSeconds, limit);
+}
+
+bool haveReferenceSolutions() { return sandbox::isDirectory(sandbox::sourceRoot() + "/shaders/solutions"); }
+
+std::string referenceImageFolder() { return sandbox::sourceRoot() + "/" + kReferenceImages; }
+
+std::string referenceImageName(const std::string& lab, const std::string& view, const sandbox::RenderSettings& settings) {
+    std::string name = lab + "/" + view + "_" + std::to_string(settings.width) + "x" + std::to_string(settings.height) +
+                       "_f" + std::to_string(settings.frames);
+    if (!settings.sets.empty()) {
+        std::uint32_t hash = 2166136261u;  // FNV-1a of the --set values, in order
+        for (const std::string& s : settings.sets)
+            for (const char c : s + "\n") hash = (hash ^ std::uint8_t(c)) * 16777619u;
+        char hex[16];
+        std::snprintf(hex, sizeof hex, "_%08x", hash);
+        name += hex;
     }
+    return name + ".png";
+}
+
+void useShaders(Shaders which) {
+    side() = which;
+    if (which == Shaders::Student || inGlWorker()) return;  // the student's run in the worker
+    const std::string solutions = sandbox::sourceRoot() + "/shaders/solutions/";
+    std::map<std::string, std::string> overrides;
+    for (const std::string& f : sandbox::studentFiles()) overrides[f] = solutions + f;
     sandbox::setShaderOverlays({});
     sandbox::setShaderOverrides(overrides);
 }
 
 std::vector<glm::vec4> evaluateGlsl(const std::vector<std::string>& includes, const std::string& body,
                                     const std::vector<GpuCase>& cases) {
+    if (side() == Shaders::Student && !inGlWorker()) return evaluateInWorker(includes, body, cases);
+    if (!haveReferenceSolutions())
+        throw std::runtime_error("this test runs the reference solutions, which are not in the handout");
+    return evaluateGlslHere(includes, body, cases);
+}
+
+std::vector<glm::vec4> evaluateGlslHere(const std::vector<std::string>& includes, const std::string& body,
+                                        const std::vector<GpuCase>& cases) {
     glContext();
     const int width = kCasesPerRow;
     const int height = int((cases.size() + kCasesPerRow - 1) / kCasesPerRow);
@@ -197,9 +243,25 @@ sandbox::Image renderView(const std::string& lab, const std::string& view, Shade
         << settings.frames;
     for (const auto& s : settings.sets) key << "/" << s;
     if (auto it = cache.find(key.str()); it != cache.end()) return it->second;
-    useShaders(which);
-    std::unique_ptr<sandbox::Lab> instance = sandbox::makeLab(lab);
-    sandbox::Image image = sandbox::renderLabViews(*instance, glContext(), {view}, settings).front();
+    sandbox::Image image;
+    if (which == Shaders::Student) {
+        image = renderInWorker(lab, view, settings);
+    } else if (!haveReferenceSolutions()) {
+        const std::string shipped = referenceImageFolder() + "/" + referenceImageName(lab, view, settings);
+        if (!sandbox::fileExists(shipped))
+            throw std::runtime_error("the reference image " + sandbox::displayPath(shipped) +
+                                     " is not in the handout (the instructor's ./sandbox handout makes it)");
+        image = sandbox::readPng(shipped);
+    } else {
+        useShaders(which);
+        std::unique_ptr<sandbox::Lab> instance = sandbox::makeLab(lab);
+        image = sandbox::renderLabViews(*instance, glContext(), {view}, settings).front();
+        if (!config().recordReferences.empty()) {
+            const fs::path to = fs::path(config().recordReferences) / referenceImageName(lab, view, settings);
+            fs::create_directories(to.parent_path());
+            sandbox::writePng(to.string(), image);
+        }
+    }
     cache[key.str()] = image;
     return image;
 }

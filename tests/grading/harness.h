@@ -21,6 +21,7 @@ struct Config {
     std::string submission;    // a folder mirroring the repository, or "" for the working tree
     bool solution = false;     // grade the reference solutions themselves
     std::string outDir;        // where images go
+    std::string recordReferences;  // when set, every reference view rendered is also written here
 };
 void setConfig(const Config& config);
 const Config& config();
@@ -33,10 +34,18 @@ sandbox::Context& glContext();
 
 enum class Shaders {
     Student,    // the lab under test's student files from the submission (or working tree, or
-                // solutions with --solution); every other lab's student files from the solutions
-    Reference,  // every student file from shaders/solutions/
+                // solutions with --solution); earlier labs' from the solutions. They run in the
+                // GL worker (gl_worker.h), never in this process.
+    Reference,  // every student file from shaders/solutions/, in this process; in a handout
+                // (no solutions) a view comes from the shipped reference images instead
 };
 void useShaders(Shaders which);
+
+// Where a handout's reference images are (rendered by the instructor's build) and their name
+// for one view: "<lab>/<view>_<W>x<H>_f<frames>[_<hash of the --set values>].png".
+std::string referenceImageFolder();
+std::string referenceImageName(const std::string& lab, const std::string& view, const sandbox::RenderSettings& settings);
+bool haveReferenceSolutions();
 
 // ---- GLSL functions on the GPU ----
 // One case: up to four vec4 inputs, seen by the GLSL body as in0..in3.
@@ -51,6 +60,19 @@ struct GpuCase {
 // not compile (the message names the student's file and line).
 std::vector<glm::vec4> evaluateGlsl(const std::vector<std::string>& includes, const std::string& body,
                                     const std::vector<GpuCase>& cases);
+
+// The same, in this process with the current useShaders() paths (the GL worker's own).
+std::vector<glm::vec4> evaluateGlslHere(const std::vector<std::string>& includes, const std::string& body,
+                                        const std::vector<GpuCase>& cases);
+
+// "01_diffuse/diffuse.glsl" -> 1
+int labOfStudentFile(const std::string& relative);
+
+// What is left of the current graded test's time (this process's alarm, the grader's
+// --test-timeout) less a margin, for student code run on its behalf, so that the test reports
+// a hang itself and the lab's other tests still run; without an alarm, kStudentRunSeconds.
+double secondsForStudentCode();
+inline constexpr double kStudentRunSeconds = 30.0;
 
 // ---- whole views ----
 // One view of a lab rendered with the given shaders (cached per process).

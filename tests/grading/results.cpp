@@ -164,7 +164,8 @@ void printTable(std::ostream& out, const std::vector<LabResult>& labs, bool brie
     out << "\ntotal  " << total << "/" << totalMax << "\n";
 }
 
-std::string gradescopeJson(const std::vector<LabResult>& labs, double seconds) {
+std::string gradescopeJson(const std::vector<LabResult>& labs, double seconds, const std::string& containment,
+                           const std::string& containmentText) {
     int total = 0, totalMax = 0;
     std::ostringstream tests;
     bool first = true;
@@ -186,7 +187,8 @@ std::string gradescopeJson(const std::vector<LabResult>& labs, double seconds) {
     out << "{\n  \"score\": " << total << ",\n  \"max_score\": " << totalMax << ",\n  \"execution_time\": "
         << std::fixed << std::setprecision(2) << seconds << ",\n  \"output\": "
         << jsonString("GL Shading Sandbox: " + std::to_string(total) + "/" + std::to_string(totalMax) + " points")
-        << ",\n  \"visibility\": \"visible\",\n  \"stdout_visibility\": \"visible\",\n  \"tests\": [\n"
+        << ",\n  \"visibility\": \"visible\",\n  \"stdout_visibility\": \"visible\",\n  \"extra_data\": {\"containment\": "
+        << jsonString(containment) << ", \"containment_text\": " << jsonString(containmentText) << "},\n  \"tests\": [\n"
         << tests.str() << "\n  ]\n}\n";
     return out.str();
 }

@@ -41,7 +41,9 @@ struct ChildReport {
 ChildReport parseChildReport(const std::string& text);
 
 void printTable(std::ostream& out, const std::vector<LabResult>& labs, bool brief);
-std::string gradescopeJson(const std::vector<LabResult>& labs, double seconds);
+// `containment`: how student code was contained (containment.h), its name and a sentence.
+std::string gradescopeJson(const std::vector<LabResult>& labs, double seconds, const std::string& containment = "",
+                           const std::string& containmentText = "");
 std::string junitXml(const std::vector<LabResult>& labs);
 std::string htmlReport(const std::vector<LabResult>& labs);
 

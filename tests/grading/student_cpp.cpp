@@ -1,20 +1,22 @@
 #include "student_cpp.h"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <sys/time.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <map>
+#include <regex>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 #include <vector>
 
 #include "../graded/probes/probe_protocol.h"
+#include "containment.h"
 #include "core/paths.h"
 #include "harness.h"
 #include "process/process.h"
@@ -34,11 +36,15 @@ constexpr const char* kOptimisation = "-O1";
 constexpr double kCompileSeconds = 120.0;
 // Template errors can run to pages; the first errors are the ones that matter.
 constexpr std::size_t kMaxCompilerMessageChars = 4000;
-// Left of a test's time for the test to report a hang itself, before its alarm ends the process.
-constexpr double kReportMarginSeconds = 0.5;
-constexpr double kMinRunSeconds = 0.1;
-// Time limits are rounded down to this, so that messages read "timed out after 2.5 s".
-constexpr double kLimitResolutionSeconds = 0.1;
+// What a compiler or a probe may use: memory (address space), the largest file it writes.
+constexpr std::uint64_t kCompileMemoryBytes = 4096 * kMiB;
+constexpr std::uint64_t kCompileFileBytes = 512 * kMiB;
+constexpr std::uint64_t kProgramFileBytes = 64 * kMiB;
+// Above the probe's own limit (probe_main.h), which turns a runaway allocation into bad_alloc.
+constexpr std::uint64_t kProgramMemoryBytes = 6144 * kMiB;
+constexpr std::uint64_t kStudentProcesses = 64;
+// The probe's answer for the largest meshes is a few MiB; more is not an answer.
+constexpr std::size_t kMaxOutputFileBytes = std::size_t(64) << 20;
 
 // Directories joined with kListSeparator by tests/CMakeLists.txt.
 constexpr char kListSeparator = '|';
@@ -54,9 +60,20 @@ std::vector<std::string> splitList(const std::string& list) {
     return items;
 }
 
-std::string readWholeFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
+// The probe's output file as the probe left it: a link it put there (to a file of the
+// grader's, say), or anything but a plain file of a sane size, reads as nothing.
+std::string readOutputFile(const std::string& path) {
+    const int fd = open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) return "";
+    struct stat st{};
+    std::string text;
+    if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && std::size_t(st.st_size) <= kMaxOutputFileBytes) {
+        text.resize(std::size_t(st.st_size));
+        const ssize_t n = pread(fd, text.data(), text.size(), 0);
+        text.resize(n > 0 ? std::size_t(n) : 0);
+    }
+    close(fd);
+    return text;
 }
 
 // At each position, the first of `names` that starts there is replaced.
@@ -84,14 +101,95 @@ std::string shortened(std::string text) {
     return text.substr(0, keep) + "\n... (" + std::to_string(text.size() - keep) + " more characters)";
 }
 
-// What is left of the current test's alarm (the grader's per-test limit), less the margin.
-double secondsForARun() {
-    itimerval timer{};
-    if (getitimer(ITIMER_REAL, &timer) != 0) return kStudentRunSeconds;
-    const double left = double(timer.it_value.tv_sec) + 1e-6 * double(timer.it_value.tv_usec);
-    if (left <= 0.0) return kStudentRunSeconds;
-    const double limit = std::floor((left - kReportMarginSeconds) / kLimitResolutionSeconds) * kLimitResolutionSeconds;
-    return std::max(kMinRunSeconds, limit);
+// A fresh folder for one jailed step, in this process's scratch folder.
+std::string freshFolder(const std::string& kind) {
+    static int count = 0;
+    const std::string dir = scratchFolder() + "/" + kind + std::to_string(count++);
+    fs::create_directories(dir);
+    return dir;
+}
+
+Jail studentJail(const std::string& workDir, double seconds, std::uint64_t memory, std::uint64_t fileBytes) {
+    Jail j;
+    j.role = Role::StudentCpp;
+    j.writable = {workDir};
+    j.workDir = workDir;
+    j.limits.cpuSeconds = seconds;
+    j.limits.memoryBytes = memory;
+    j.limits.fileBytes = fileBytes;
+    j.limits.processes = kStudentProcesses;
+    return j;
+}
+
+// Lines with backslash-newlines spliced, as the preprocessor sees them, each with the line of
+// the file it starts on.
+std::vector<std::pair<int, std::string>> splicedLines(const std::string& text) {
+    std::vector<std::pair<int, std::string>> lines{{1, ""}};
+    int line = 1;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i] == '\\' && i + 1 < text.size() && text[i + 1] == '\n') {
+            ++i, ++line;
+        } else if (text[i] == '\n') {
+            lines.push_back({++line, ""});
+        } else {
+            lines.back().second += text[i];
+        }
+    }
+    return lines;
+}
+
+// An #include of the student's file that reaches outside the lab's headers and the system's
+// (and glm's): "file:line: ..." for the student, or "" when there is none. The jail would stop
+// it anyway; this says why, in the student's terms.
+std::string refusedInclude(const std::string& text, const std::string& shownAs, const std::string& labDir) {
+    // # or the digraph %:, comments allowed before "include".
+    static const std::regex directive(R"(^\s*(#|%:)\s*(/\*.*?\*/\s*)*include\b\s*(.*)$)");
+    static const std::regex argument(R"(^(["<])([^">]*)[">]\s*(//.*|/\*.*)?$)");
+    for (const auto& [line, content] : splicedLines(text)) {
+        std::smatch d, a;
+        if (!std::regex_match(content, d, directive)) continue;
+        const std::string where = shownAs + ":" + std::to_string(line) + ": #include " + d[3].str();
+        const std::string arg = d[3];
+        if (!std::regex_match(arg, a, argument))
+            return where + ": write #include \"header.h\" or #include <header>, a name, not a macro";
+        const fs::path name(a[2].str());
+        bool up = false;
+        for (const fs::path& part : name) up = up || part == "..";
+        if (name.is_absolute() || up)
+            return where + " leaves your file's folder: include the lab's headers by their name "
+                           "(\"vertex_normals.h\") and the system's and glm's with <...>";
+        if (a[1] == "\"" && !fs::is_regular_file(fs::path(labDir) / name))
+            return where + ": no such header in your file's folder (a quoted #include names a header of "
+                           "the lab's folder; the system's and glm's take <...>)";
+    }
+    return "";
+}
+
+// Copies of what a build needs and nothing else of the project: the student's file and the
+// lab's headers in lab/, the probe and its headers in probe/.
+void copyBuildInputs(const StudentProgram& program, const StudentFile& file, const std::string& dir) {
+    const std::string root = sandbox::sourceRoot();
+    fs::create_directories(dir + "/lab");
+    fs::create_directories(dir + "/probe");
+    for (const auto& entry : fs::directory_iterator(root + "/labs/" + program.labFolder))
+        if (entry.is_regular_file() && entry.path().extension() == ".h")
+            fs::copy_file(entry.path(), dir + "/lab/" + entry.path().filename().string());
+    fs::copy_file(file.path, dir + "/lab/" + program.studentFile);
+    const fs::path probe = root + "/" + program.probe;
+    for (const auto& entry : fs::directory_iterator(probe.parent_path()))
+        if (entry.is_regular_file() && (entry.path().extension() == ".h" || entry.path() == probe))
+            fs::copy_file(entry.path(), dir + "/probe/" + entry.path().filename().string());
+}
+
+// Programs that timed out, and the test they did it in.
+std::map<std::string, std::string>& timedOutPrograms() {
+    static std::map<std::string, std::string> programs;
+    return programs;
+}
+
+std::string currentTestName() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    return info ? std::string(info->test_suite_name()) + "." + info->name() : "another test";
 }
 
 class BuildEnvironment : public ::testing::Environment {
@@ -126,30 +224,43 @@ const StudentBuild& compileStudentProgram(const StudentProgram& program) {
     const std::string key = file.path + "\n" + program.probe;
     if (auto it = builds.find(key); it != builds.end()) return it->second;
     StudentBuild& build = builds[key];
+    std::error_code ec;
+    if (fs::is_symlink(file.path, ec)) {
+        build.messages = file.shownAs + " is a link: submit the file itself";
+        return build;
+    }
     if (!fs::is_regular_file(file.path)) {
         build.messages = file.shownAs + ": no such file: lab " + std::to_string(program.lab) + " needs your " +
                          program.studentFile + " there";
         return build;
     }
-    const std::string root = sandbox::sourceRoot();
-    const std::string probe = root + "/" + program.probe;
-    const std::string executable =
-        scratchFolder() + "/" + fs::path(program.probe).stem().string() + "-" + std::to_string(builds.size());
-    std::vector<std::string> args = {SANDBOX_CXX_COMPILER, kStandard, kOptimisation,
-                                     "-I" + root + "/labs/" + program.labFolder};
-    for (const std::string& dir : splitList(SANDBOX_GLM_INCLUDE_DIRS)) args.insert(args.end(), {"-isystem", dir});
-    args.insert(args.end(), {probe, file.path, "-o", executable});
+    const std::string dir = freshFolder("build");
+    copyBuildInputs(program, file, dir);
+    const std::string refused = refusedInclude(sandbox::readTextFile(file.path), file.shownAs, dir + "/lab");
+    if (!refused.empty()) {
+        build.messages = "your " + file.shownAs + " cannot be built:\n" + refused;
+        return build;
+    }
+    const std::string executable = dir + "/" + fs::path(program.probe).stem().string();
+    std::vector<std::string> args = {SANDBOX_CXX_COMPILER, kStandard, kOptimisation, "-I" + dir + "/lab"};
+    for (const std::string& include : splitList(SANDBOX_GLM_INCLUDE_DIRS)) args.insert(args.end(), {"-isystem", include});
+    args.insert(args.end(), {dir + "/probe/" + fs::path(program.probe).filename().string(),
+                             dir + "/lab/" + program.studentFile, "-o", executable});
     sandbox::ProcessOptions options;
     options.timeoutSeconds = kCompileSeconds;
-    const sandbox::ProcessResult result = sandbox::runProcess(args, options);
+    const Jailed jailed = jail(args, studentJail(dir, kCompileSeconds, kCompileMemoryBytes, kCompileFileBytes), options);
+    const sandbox::ProcessResult result = sandbox::runProcess(jailed.argv, jailed.options);
     if (result.exited && result.exitCode == 0) {
         build.built = true;
         build.executable = executable;
         return build;
     }
-    // The student's file as the student knows it; the project's files (the probe, the lab's
-    // header) root-relative.
-    const std::string messages = renamePaths(result.err + result.out, {{file.path, file.shownAs}, {root + "/", ""}});
+    // The student's file as the student knows it; the probe and the lab's headers by their
+    // names in the repository.
+    const std::string messages =
+        renamePaths(result.err + result.out, {{dir + "/lab/" + program.studentFile, file.shownAs},
+                                              {dir + "/lab/", "labs/" + program.labFolder + "/"},
+                                              {dir + "/probe/", fs::path(program.probe).parent_path().string() + "/"}});
     build.messages = "your " + file.shownAs + " does not compile";
     if (!result.exited) build.messages += " (the compiler " + result.describe(kCompileSeconds) + ")";
     build.messages += ":\n" + shortened(messages);
@@ -167,24 +278,32 @@ StudentRun runStudentProgram(const StudentBuild& build, const std::string& input
         run.failure = "was not built: " + build.messages;
         return run;
     }
-    static int runs = 0;
-    const std::string base = scratchFolder() + "/run" + std::to_string(runs++);
-    const std::string inputPath = base + ".in", outputPath = base + ".out";
+    if (auto it = timedOutPrograms().find(build.executable); it != timedOutPrograms().end()) {
+        run.failure = "timed out earlier (in " + it->second + "), so this test did not run it again";
+        return run;
+    }
+    const std::string dir = freshFolder("run");
+    const std::string inputPath = dir + "/input", outputPath = dir + "/output";
     std::ofstream(inputPath, std::ios::binary) << input;
     sandbox::ProcessOptions options;
-    options.timeoutSeconds = secondsForARun();
-    const sandbox::ProcessResult result = sandbox::runProcess({build.executable, inputPath, outputPath}, options);
-    std::string output = readWholeFile(outputPath);
+    options.timeoutSeconds = secondsForStudentCode();
+    Jail j = studentJail(dir, options.timeoutSeconds, kProgramMemoryBytes, kProgramFileBytes);
+    j.readOnly = {fs::path(build.executable).parent_path().string()};
+    const Jailed jailed = jail({build.executable, inputPath, outputPath}, j, options);
+    const sandbox::ProcessResult result = sandbox::runProcess(jailed.argv, jailed.options);
+    std::string output = readOutputFile(outputPath);
     std::error_code ignored;
-    fs::remove(inputPath, ignored);
-    fs::remove(outputPath, ignored);
+    fs::remove_all(dir, ignored);
 
     const std::string endLine = std::string(probe::kProbeEndLine) + "\n";
     const std::string threw = probe::kProbeThrewPrefix;
     const std::string badInput = std::string(probe::kProbeBadInputLine) + "\n";
     const bool ended = output.size() >= endLine.size() &&
                        output.compare(output.size() - endLine.size(), endLine.size(), endLine) == 0;
-    if (result.timedOut || !result.exited) {
+    if (result.timedOut) {
+        timedOutPrograms().emplace(build.executable, currentTestName());
+        run.failure = result.describe(options.timeoutSeconds);
+    } else if (!result.exited) {
         run.failure = result.describe(options.timeoutSeconds);
     } else if (result.exitCode == probe::kProbeExitThrew) {
         const std::size_t at = output.rfind(threw);

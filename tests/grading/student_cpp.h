@@ -5,6 +5,11 @@
 // into a program of its own, runs that program in a child process under a time limit on an
 // input file, and reads its output file. A compile error, a missing file, a crash, a hang or
 // an exception is a result with a message, never an exception of the grader.
+// Both the compiler and the program run jailed (containment.h) in a folder that holds copies
+// of the student's file, the lab's headers and the probe, nothing else of the project; an
+// #include in the student's file names a header of the lab's folder ("...") or of the system
+// and glm (<...>), never a path that leaves them. Once a program has timed out, its later
+// runs fail at once ("timed out earlier"), so a hang costs its lab the time limit once.
 //
 //   const grading::StudentProgram kProgram{4, "04_shading_frequency", "vertex_normals.cpp",
 //                                          "tests/graded/probes/vertex_normals_probe.cpp"};
@@ -43,8 +48,8 @@ struct StudentBuild {
     std::string messages;
 };
 // Builds the program once per process (later calls return the cached build): the compiler
-// CMake uses, -std=c++17 -O1, the repository's lab folder and glm on the include path, in a
-// scratch folder under config().outDir (or the temp folder), within a time limit.
+// CMake uses, -std=c++17 -O1, the lab's headers and glm on the include path, in a jailed
+// scratch folder, within a time limit.
 const StudentBuild& compileStudentProgram(const StudentProgram& program);
 
 // Registers a GoogleTest environment that builds the program in this process before its first
@@ -59,13 +64,9 @@ struct StudentRun {
     // "stopped the program (exit code 1)", "stopped the program before returning".
     std::string failure;
 };
-// Runs a built program on `input` (written to a file: argv[1]; the output file is argv[2]).
-// The time limit is what is left of the current graded test's time (the grader's
-// --test-timeout, seen as this process's alarm) less a margin, so that the test reports the
-// hang itself and the lab's other tests still run in this process; without an alarm,
-// kStudentRunSeconds. Throws std::logic_error only when the probe could not read its input
-// (a bug of the grader, not of the student).
+// Runs a built program on `input` (written to a file: argv[1]; the output file is argv[2]),
+// jailed, within secondsForStudentCode() (harness.h). Throws std::logic_error only when the
+// probe could not read its input (a bug of the grader, not of the student).
 StudentRun runStudentProgram(const StudentBuild& build, const std::string& input);
-inline constexpr double kStudentRunSeconds = 30.0;
 
 }  // namespace grading

@@ -1,0 +1,52 @@
+#pragma once
+// Messages between the grader and its GL worker (gl_worker.h): each a list of named fields
+// of bytes, written as "name size\n" then the bytes, ended by "end 0\n". The worker runs
+// student shaders, so what it sends is read with limits: a malformed or oversized message is
+// a ProtocolError, never a crash or an unbounded allocation.
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace grading {
+
+struct ProtocolError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+inline constexpr std::size_t kMaxFieldBytes = std::size_t(64) << 20;
+inline constexpr std::size_t kMaxFields = 32;
+
+struct Message {
+    std::map<std::string, std::string> fields;
+    // The field, or ProtocolError naming it.
+    const std::string& at(const std::string& name) const;
+    bool has(const std::string& name) const { return fields.count(name) > 0; }
+};
+
+std::string encode(const Message& message);
+
+// Bytes in, whole messages out.
+class MessageReader {
+public:
+    void feed(const char* bytes, std::size_t size);
+    std::optional<Message> next();  // throws ProtocolError on malformed input
+
+private:
+    std::string buffer_;
+    std::size_t pos_ = 0;
+    Message current_;
+};
+
+// Fields that hold lists and numbers.
+std::string joinLines(const std::vector<std::string>& items);
+std::vector<std::string> splitLines(const std::string& text);
+std::string packFloats(const std::vector<glm::vec4>& values);
+std::vector<glm::vec4> unpackFloats(const std::string& bytes);  // ProtocolError unless whole vec4s
+int parseCount(const std::string& field, const std::string& name);  // a non-negative int, or ProtocolError
+
+}  // namespace grading
