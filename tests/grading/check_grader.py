@@ -4,10 +4,11 @@ starters do not, and every typical mistake in tests/mistakes/ loses the points o
 names, with a message that names the mistake. Also checks results.json against Gradescope's
 schema and that report.html shows the images it names.
 
-A mistake is a folder tests/mistakes/NN_lab/<name>/ that mirrors the repository (its
-shaders/NN_lab/... or labs/NN_lab/... files replace the student's) and holds expect.txt. It
-is graded as one wrong file of a whole submission: every other student file is the reference
-solution's, so only the mistake costs points. expect.txt:
+A mistake is a file tests/mistakes/NN_lab/<name>.patch (tests/mistakes/README.md): a header
+that says what the grader must say about it, then a unified diff from the reference solution
+to the mistaken student file. It is graded as one wrong file of a whole submission
+(mistakes.py writes it): every student file from the reference solutions, the diff applied over
+them, so only the mistake costs points. The header:
     test: Lab01.NoLightFromBehind
     message: max(0, n·l)
 (one or more test/message pairs; every named test must fail and its output contain the text).
@@ -19,18 +20,19 @@ Optional lines:
                                     must get full marks (a mistake costs points once, in its lab)
     remove: shaders/01_diffuse/diffuse.glsl
                                     leave this file out of the submission (a missing file)
+A .patch that does not apply fails the check, naming the file and the hunk.
 """
 import argparse
 import json
 import os
 import re
-import shlex
-import shutil
 import subprocess
 import sys
 import tempfile
 
 import jsonschema
+
+import mistakes
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 failures = []
@@ -79,83 +81,49 @@ def by_lab(results):
     return labs
 
 
-def read_expectations(path):
-    pairs, test = [], None
-    with open(path, encoding="utf-8") as f:
-        for line in f:
-            key, _, value = line.strip().partition(":")
-            if key == "test":
-                test = value.strip()
-            elif key == "message" and test:
-                pairs.append((test, value.strip()))
-    return pairs
-
-
-def read_options(path):
-    passes, extra, other_labs, remove = [], [], False, []
-    with open(path, encoding="utf-8") as f:
-        for line in f:
-            key, _, value = line.strip().partition(":")
-            if key == "passes":
-                passes.append(value.strip())
-            elif key == "args":
-                extra += shlex.split(value)
-            elif key == "other_labs":
-                other_labs = True
-            elif key == "remove":
-                remove.append(value.strip())
-    return passes, extra, other_labs, remove
-
-
 def test_key(name):
     """"Lab04.RandomMeshes" and results.json's number "4.RandomMeshes" -> (4, "RandomMeshes")."""
     lab, _, test = name.partition(".")
     return int(lab.removeprefix("Lab")), test
 
 
-def check_mistake(where, results, expect):
+def check_mistake(mistake, results):
+    where = mistake.full_name
     tests = {test_key(t["number"]): t for t in results["tests"]}
-    for test, message in read_expectations(expect):
+    for test, message in mistake.expectations:
         t = tests.get(test_key(test))
         if t is None:
-            fail(f"{where}: expect.txt names {test}, which the grader does not have")
+            fail(f"{where}: its .patch names {test}, which the grader does not have")
         elif t["status"] == "passed":
             fail(f"{where}: {test} passed, but it must catch this mistake")
         elif message not in t["output"]:
             fail(f"{where}: {test} failed, but its message does not say '{message}': {t['output']}")
         else:
             print(f"caught {where} by {test}")
-    for test in read_options(expect)[0]:
+    for test in mistake.passes:
         t = tests.get(test_key(test))
         if t is None:
-            fail(f"{where}: expect.txt names {test}, which the grader does not have")
+            fail(f"{where}: its .patch names {test}, which the grader does not have")
         elif t["status"] != "passed":
             fail(f"{where}: {test} must still pass with this mistake: {t['output']}")
         else:
             print(f"{where}: {test} still passes")
 
 
-def whole_submission(root, mistake, into, remove):
-    """Every student file from the reference solutions, then the mistake's files over them."""
-    shutil.copytree(os.path.join(root, "shaders", "solutions"), os.path.join(into, "shaders"))
-    solutions = os.path.join(root, "labs", "solutions")
-    for lab in os.listdir(solutions):
-        shutil.copytree(os.path.join(solutions, lab), os.path.join(into, "labs", lab))
-    shutil.copytree(mistake, into, dirs_exist_ok=True, ignore=shutil.ignore_patterns("expect.txt"))
-    for relative in remove:
-        os.remove(os.path.join(into, relative))
-
-
-def check_mistake_folder(args, where, lab, folder, expect, work):
-    _, extra, other_labs, remove = read_options(expect)
+def check_mistake_patch(args, mistake, work):
+    where, lab = mistake.full_name, mistake.lab
     submission = os.path.join(work, "submission")
-    whole_submission(args.root, folder, submission, remove)
-    only_its_lab = [] if other_labs else ["--lab", str(int(lab[:2]))]
-    results = grade(args.grader, os.path.join(work, "grade"), "--submission", submission, *only_its_lab, *extra)
+    try:
+        mistakes.materialise(args.root, mistake, submission)
+    except mistakes.PatchError as e:
+        fail(str(e))
+        return
+    results = grade(args.grader, os.path.join(work, "grade"), "--submission", submission,
+                    *mistake.grader_args())
     if not results:
         return
-    check_mistake(where, results, expect)
-    if not other_labs:
+    check_mistake(mistake, results)
+    if not mistake.other_labs:
         return
     labs = by_lab(results)
     for other, (score, top) in sorted(labs.items()):
@@ -193,15 +161,15 @@ def main():
             if score >= top:
                 fail(f"the unmodified starter of {lab} gets full marks")
 
-    mistakes_root = os.path.join(args.root, "tests", "mistakes")
-    for lab in sorted(os.listdir(mistakes_root)) if os.path.isdir(mistakes_root) else []:
-        for name in sorted(os.listdir(os.path.join(mistakes_root, lab))):
-            folder = os.path.join(mistakes_root, lab, name)
-            expect = os.path.join(folder, "expect.txt")
-            if not os.path.isfile(expect):
-                fail(f"{folder}: no expect.txt")
-                continue
-            check_mistake_folder(args, f"{lab}/{name}", lab, folder, expect, os.path.join(work, lab, name))
+    for stray in mistakes.strays(args.root):
+        fail(f"tests/mistakes/{stray}: a mistake is tests/mistakes/NN_lab/<name>.patch")
+    for path in mistakes.patch_files(args.root):
+        try:
+            mistake = mistakes.parse(path)
+        except mistakes.PatchError as e:
+            fail(str(e))
+            continue
+        check_mistake_patch(args, mistake, os.path.join(work, mistake.lab, mistake.name))
 
     print(f"{len(failures)} failed" if failures else "grader checks passed")
     return 1 if failures else 0
