@@ -84,3 +84,11 @@ foreach(backend IN LISTS SANDBOX_HEADLESS_BACKENDS)
                    --grader $<TARGET_FILE:grader> --root "${CMAKE_SOURCE_DIR}")
   set_tests_properties(grading.${backend} PROPERTIES ENVIRONMENT "SANDBOX_GL=${backend}" TIMEOUT 1800)
 endforeach()
+
+# The mistakes themselves, without GL or the grader: every tests/mistakes/ .patch applies to the
+# reference solutions and changes a student file, a corrupted one is refused, and
+# ./sandbox mistake writes one out as a submission.
+add_test(NAME mistakes
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/grading/check_mistakes.py"
+                 --root "${CMAKE_SOURCE_DIR}")
+set_tests_properties(mistakes PROPERTIES TIMEOUT 120)
