@@ -27,7 +27,9 @@ set(SANDBOX_SOURCE_ROOT "${CMAKE_SOURCE_DIR}")
 add_subdirectory(common)
 include(cmake/Lab.cmake)
 add_subdirectory(labs)
-add_subdirectory(bench)
+if(EXISTS "${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt")  # not in a handout
+  add_subdirectory(bench)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

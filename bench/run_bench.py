@@ -194,39 +194,66 @@ def report(backend, results, differences, runs):
     print(f"PNG max channel difference framework vs bare (default run, 0..255): {shown}")
 
 
-GRADING_LABS = ("1", "2", "3")
+GRADING_LABS = ("1", "2", "3", "4")
 GRADING_GOAL_S = 10.0
+# Issue 7's goal: grading contained is at most this much slower than the grader before it.
+CONTAINMENT_GOAL_RATIO = 1.5
 
 
-def bench_grading(build, runs, env, scratch):
-    """Grading labs 01-03 with the reference solutions, wall time per back-end (issue goal:
-    at most 10 s on this 2-core machine)."""
+def time_grader(grader, env, runs, scratch):
+    command = [grader, "--solution", "--out", os.path.join(scratch, "grade")]
+    for lab in GRADING_LABS:
+        command += ["--lab", lab]
+    walls = []
+    for _ in range(runs):
+        start = time.perf_counter()
+        done = subprocess.run(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                              timeout=TIMEOUT_S)
+        if done.returncode != 0:
+            raise RunFailed(f"{' '.join(command)} exited with {done.returncode}:\n{done.stderr.rstrip()}")
+        walls.append(time.perf_counter() - start)
+    return walls
+
+
+def bench_grading(build, runs, env, scratch, baseline):
+    """Grading labs 01-04 with the reference solutions, wall time per back-end and containment
+    (goal: at most 10 s on this 2-core machine); with --baseline-grader, the same with an older
+    grader (the one before containment, say), runs alternating so that drift hits both."""
     grader = os.path.join(build, "bin", "grader")
     if not os.access(grader, os.X_OK):
         print(f"\n(grading not measured: {grader} is missing)")
         return
-    command = [grader, "--solution", "--out", os.path.join(scratch, "grade")]
-    for lab in GRADING_LABS:
-        command += ["--lab", lab]
+    cases = [("contained (default)", grader, {}), ("uncontained", grader, {"SANDBOX_CONTAINMENT": "none"})]
+    if os.geteuid() == 0:
+        cases.insert(1, ("dropped-user", grader, {"SANDBOX_CONTAINMENT": "dropped-user"}))
+    if baseline:
+        cases.append(("baseline grader", baseline, {}))
     print(f"\n== grading labs {', '.join(GRADING_LABS)} with the solutions: median of {runs} runs ==")
     for backend in BACKENDS:
-        walls = []
+        walls = {label: [] for label, _, _ in cases}
         for _ in range(runs):
-            start = time.perf_counter()
-            done = subprocess.run(command, env=dict(env, SANDBOX_GL=backend), stdout=subprocess.PIPE,
-                                  stderr=subprocess.PIPE, text=True, timeout=TIMEOUT_S)
-            if done.returncode != 0:
-                raise RunFailed(f"{' '.join(command)} exited with {done.returncode}:\n{done.stderr.rstrip()}")
-            walls.append(time.perf_counter() - start)
-        verdict = "met" if median(walls) <= GRADING_GOAL_S else "MISSED"
-        print(f"  {backend:7s} {median(walls):6.2f} s [{min(walls):.2f}-{max(walls):.2f}]"
-              f"   goal <= {GRADING_GOAL_S:.0f} s {verdict}")
+            for label, program, extra in cases:
+                walls[label] += time_grader(program, dict(env, SANDBOX_GL=backend, **extra), 1, scratch)
+        reference = "baseline grader" if baseline else "uncontained"
+        for label, _, _ in cases:
+            m = median(walls[label])
+            ratio = m / median(walls[reference])
+            goal = ""
+            if label == "contained (default)":
+                verdict = "met" if m <= GRADING_GOAL_S else "MISSED"
+                goal = f"   goal <= {GRADING_GOAL_S:.0f} s {verdict}"
+                if baseline:
+                    verdict = "met" if ratio <= CONTAINMENT_GOAL_RATIO else "MISSED"
+                    goal += f"; <= {CONTAINMENT_GOAL_RATIO}x the baseline {verdict}"
+            print(f"  {backend:7s} {label:20s} {m:6.2f} s [{min(walls[label]):.2f}-{max(walls[label]):.2f}]"
+                  f"  x{ratio:.2f} of {reference}{goal}")
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", required=True, help="the CMake build folder")
     parser.add_argument("--runs", type=int, default=9, help="measured runs per case (default 9)")
+    parser.add_argument("--baseline-grader", help="an older build's bin/grader to time grading against")
     args = parser.parse_args()
     if args.runs < 1:
         parser.error("--runs must be at least 1")
@@ -259,7 +286,7 @@ def main():
             for backend in BACKENDS:
                 results, differences = bench_backend(backend, programs, args.runs, env, scratch)
                 report(backend, results, differences, args.runs)
-            bench_grading(build, args.runs, env, scratch)
+            bench_grading(build, args.runs, env, scratch, args.baseline_grader)
     except RunFailed as error:
         print(f"run_bench: {error}", file=sys.stderr)
         return 1

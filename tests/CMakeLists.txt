@@ -23,17 +23,21 @@ function(sandbox_add_backend_tests prefix program timeout)
   endforeach()
 endfunction()
 
-sandbox_add_test_program(unit_tests unit)
-add_test(NAME unit COMMAND unit_tests)
+# The framework's own tests (a handout, ./sandbox handout, has none of them).
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/unit")
+  sandbox_add_test_program(unit_tests unit)
+  add_test(NAME unit COMMAND unit_tests)
 
-sandbox_add_test_program(gl_tests gl)
-sandbox_add_backend_tests(gl gl_tests 300)
+  sandbox_add_test_program(gl_tests gl)
+  sandbox_add_backend_tests(gl gl_tests 300)
 
-sandbox_add_test_program(cli_tests cli)
-target_include_directories(cli_tests PRIVATE "${CMAKE_SOURCE_DIR}/labs")
+  sandbox_add_test_program(cli_tests cli)
+  target_include_directories(cli_tests PRIVATE "${CMAKE_SOURCE_DIR}/labs")
+  get_property(lab_targets GLOBAL PROPERTY SANDBOX_LAB_TARGETS)
+  add_dependencies(cli_tests ${lab_targets})
+  sandbox_add_backend_tests(cli cli_tests 600)
+endif()
 get_property(lab_targets GLOBAL PROPERTY SANDBOX_LAB_TARGETS)
-add_dependencies(cli_tests ${lab_targets})
-sandbox_add_backend_tests(cli cli_tests 600)
 
 # The grader: the graded tests of every lab (graded/), the engine that runs them in child
 # processes and writes the results (grading/), and every lab, linked in to render in-process.
@@ -41,7 +45,9 @@ sandbox_add_backend_tests(cli cli_tests 600)
 add_library(grading_results STATIC grading/registry.cpp grading/results.cpp)
 target_include_directories(grading_results PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/grading")
 target_link_libraries(grading_results PUBLIC GTest::gtest)
-target_link_libraries(unit_tests PRIVATE grading_results)
+if(TARGET unit_tests)
+  target_link_libraries(unit_tests PRIVATE grading_results)
+endif()
 
 file(GLOB grader_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/grading/grader_main.cpp"
                                            "${CMAKE_CURRENT_SOURCE_DIR}/grading/harness.cpp"
@@ -78,11 +84,23 @@ target_include_directories(grader PRIVATE "${CMAKE_SOURCE_DIR}/labs")
 foreach(lab IN LISTS lab_targets)
   target_link_libraries(grader PRIVATE lab_${lab})
 endforeach()
+# A handout has no reference C++: its grader's GL worker renders the views with the student's
+# own C++ (the worker is jailed; the student checks their own work on their own machine). The
+# instructor's grader never links student C++.
+if(NOT EXISTS "${CMAKE_SOURCE_DIR}/labs/solutions")
+  get_property(student_cpp_targets GLOBAL PROPERTY SANDBOX_STUDENT_CPP_TARGETS)
+  foreach(target IN LISTS student_cpp_targets)
+    target_link_libraries(grader PRIVATE ${target})
+  endforeach()
+endif()
 set_target_properties(grader PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
 # The grader's own proof that it can fail (solutions full marks, starters less, every
 # mistake in tests/mistakes/ caught by name), under each headless back-end. Debian's python3
 # has python3-jsonschema.
+if(NOT EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/grading/check_grader.py")
+  return()  # a handout: the grader and the public checks only
+endif()
 foreach(backend IN LISTS SANDBOX_HEADLESS_BACKENDS)
   add_test(NAME grading.${backend}
            COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/grading/check_grader.py"
@@ -97,3 +115,11 @@ add_test(NAME mistakes
          COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/grading/check_mistakes.py"
                  --root "${CMAKE_SOURCE_DIR}")
 set_tests_properties(mistakes PROPERTIES TIMEOUT 120)
+
+# The handout (./sandbox handout): no line of a solution or oracle in it, it builds and runs,
+# and its check of lab 01 fails the starter and passes a correct submission. It builds the
+# handout from scratch, so it takes minutes.
+add_test(NAME handout
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/handout/check_handout.py"
+                 --root "${CMAKE_SOURCE_DIR}" --build "${CMAKE_BINARY_DIR}")
+set_tests_properties(handout PROPERTIES TIMEOUT 3000)

@@ -67,6 +67,9 @@ Params labParams(Lab& lab, const std::vector<std::string>& sets) {
 
 void configureShaderPaths(const Options& o) {
     std::vector<std::string> overlays;
+    if (o.solution && !isDirectory(sourceRoot() + "/shaders/solutions"))
+        throw UsageError("--solution: the reference solutions are not in this handout (shaders/solutions/ is "
+                         "missing); compare your work with the reference images: ./sandbox check N");
     if (o.solution) overlays.push_back(sourceRoot() + "/shaders/solutions");
     if (!o.shadersDir.empty()) {
         if (!isDirectory(o.shadersDir)) throw UsageError("--shaders " + o.shadersDir + ": no such folder");

@@ -10,6 +10,7 @@
 
 namespace sandbox {
 namespace {
+constexpr const char* kStudentFileList = "shaders/student-files.txt";
 std::string& shaderRootOverride() {
     static std::string dir;
     return dir;
@@ -67,9 +68,15 @@ std::optional<std::string> shaderOverride(const std::string& relative) {
 std::vector<std::string> studentFiles() {
     const std::filesystem::path solutions = sourceRoot() + "/shaders/solutions";
     std::vector<std::string> files;
-    if (!isDirectory(solutions.string())) return files;
-    for (const auto& entry : std::filesystem::recursive_directory_iterator(solutions))
-        if (entry.is_regular_file()) files.push_back(entry.path().lexically_relative(solutions).generic_string());
+    if (isDirectory(solutions.string())) {
+        for (const auto& entry : std::filesystem::recursive_directory_iterator(solutions))
+            if (entry.is_regular_file()) files.push_back(entry.path().lexically_relative(solutions).generic_string());
+    } else {
+        // A handout has no solutions; ./sandbox handout listed the student files instead.
+        std::ifstream list(sourceRoot() + "/" + kStudentFileList);
+        for (std::string name; std::getline(list, name);)
+            if (!name.empty()) files.push_back(name);
+    }
     std::sort(files.begin(), files.end());
     return files;
 }

@@ -28,7 +28,8 @@ std::optional<std::string> shaderOverride(const std::string& relative);
 // name without "..", and no reference solution or other file outside them, even by a link.
 void setIncludeRoots(const std::vector<std::string>& dirs);
 const std::vector<std::string>& includeRoots();
-// The root-relative names of the student files: exactly the files in shaders/solutions/.
+// The root-relative names of the student files: exactly the files in shaders/solutions/ (in a
+// handout, which has none, the list shaders/student-files.txt that ./sandbox handout wrote).
 std::vector<std::string> studentFiles();
 // The first existing <dir>/<relative> along shaderSearchPath(); if none exists,
 // <shaderRoot()>/<relative>, so that the error names the expected place.

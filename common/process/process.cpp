@@ -97,10 +97,19 @@ pid_t start(const std::vector<std::string>& argv, const ProcessOptions& options,
     return -1;
 }
 
-void setResult(ProcessResult& result, int status) {
+// Exit codes 128 + N, N a signal number, as a shell reports a child killed by signal N.
+constexpr int kSignalExitBase = 128;
+constexpr int kLastSignal = 64;
+
+void setResult(ProcessResult& result, int status, bool exitCodeCarriesSignal) {
     if (WIFEXITED(status)) {
+        const int code = WEXITSTATUS(status);
+        if (exitCodeCarriesSignal && code > kSignalExitBase && code <= kSignalExitBase + kLastSignal) {
+            result.signal = code - kSignalExitBase;
+            return;
+        }
         result.exited = true;
-        result.exitCode = WEXITSTATUS(status);
+        result.exitCode = code;
     } else if (WIFSIGNALED(status)) {
         result.signal = WTERMSIG(status);
     }
@@ -161,13 +170,15 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const ProcessOpti
     if (result.timedOut) waitpid(pid, &status, 0);
     for (const pollfd& f : fds)
         if (f.fd >= 0) close(f.fd);
-    if (!result.timedOut) setResult(result, status);
+    if (!result.timedOut) setResult(result, status, options.exitCodeCarriesSignal);
     else if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
     return result;
 }
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const ProcessOptions& options)
-    : maxOutputBytes_(options.maxOutputBytes), killTree_(options.killTree ? options.killTree : killGroup) {
+    : maxOutputBytes_(options.maxOutputBytes),
+      exitCodeCarriesSignal_(options.exitCodeCarriesSignal),
+      killTree_(options.killTree ? options.killTree : killGroup) {
     Pipe in, out, err;
     pid_ = start(argv, options, in.read, out, err);
     close(in.read);
@@ -201,7 +212,7 @@ ProcessResult ChildProcess::end() {
     const bool gone = waitpid(pid_, &status, WNOHANG) == pid_;
     killTree_(pid_);
     if (!gone) waitpid(pid_, &status, 0);
-    setResult(result_, status);
+    setResult(result_, status, exitCodeCarriesSignal_);
     readErr();
     result_.err = errText_;
     for (int* fd : {&in_, &out_, &err_})

@@ -31,6 +31,9 @@ struct ProcessOptions {
     std::vector<std::string> unsetEnv;
     bool clearEnv = false;                      // start from an empty environment (then setEnv)
     std::size_t maxOutputBytes = kDefaultMaxOutputBytes;
+    // The program reports a signal that ended its own child as exit code 128 + N (a shell,
+    // bubblewrap): read such a code as that signal.
+    bool exitCodeCarriesSignal = false;
     // Runs in the child between fork and exec (limits, a dropped user, a seccomp filter): only
     // async-signal-safe calls. Returns false to fail the start; `why` is then printed.
     std::function<bool(const char*& why)> inChild;
@@ -65,6 +68,7 @@ private:
     int in_ = -1, out_ = -1, err_ = -1;
     std::string errText_;
     std::size_t maxOutputBytes_;
+    bool exitCodeCarriesSignal_;
     std::function<void(pid_t)> killTree_;
     bool ended_ = false;
     ProcessResult result_;

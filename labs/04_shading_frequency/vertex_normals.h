@@ -16,6 +16,6 @@ std::vector<glm::vec3> computeVertexNormals(const std::vector<glm::vec3>& positi
                                             const std::vector<std::uint32_t>& indices);
 
 // The reference solution (labs/solutions/04_shading_frequency/vertex_normals.cpp, compiled
-// under this name), for --solution and for the grader.
-std::vector<glm::vec3> referenceComputeVertexNormals(const std::vector<glm::vec3>& positions,
+// under this name), for --solution and for the grader. Weak: a handout has no reference.
+[[gnu::weak]] std::vector<glm::vec3> referenceComputeVertexNormals(const std::vector<glm::vec3>& positions,
                                                      const std::vector<std::uint32_t>& indices);

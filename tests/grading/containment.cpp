@@ -199,6 +199,7 @@ Jailed jailAt(Containment level, const std::vector<std::string>& argv, const Jai
         std::vector<std::string> args = bubblewrapArguments(j);
         args.insert(args.end(), argv.begin(), argv.end());
         result.argv = args;
+        result.options.exitCodeCarriesSignal = true;  // bubblewrap reports its child's signal so
     }
     sandbox::ProcessOptions& o = result.options;
     o.clearEnv = true;

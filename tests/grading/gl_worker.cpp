@@ -214,9 +214,7 @@ void writeStudentTree(const std::string& tree) {
         fs::create_directories(to.parent_path());
         std::error_code ec;
         if (!fs::exists(fs::symlink_status(from, ec))) continue;
-        const fs::path real = fs::weakly_canonical(from, ec);
-        const fs::path inside = fs::weakly_canonical(fs::path(studentRoot) / "shaders", ec);
-        const bool contained = reference || (!fs::is_symlink(from) && real.lexically_relative(inside).native().rfind("..", 0) != 0);
+        const bool contained = reference || !leavesFolder(from.string(), studentRoot + "/shaders");
         if (contained && fs::is_regular_file(from)) {
             fs::copy_file(from, to, fs::copy_options::overwrite_existing);
         } else {
@@ -267,15 +265,13 @@ public:
             fs::create_directories(tree + "/shaders");
             writeStudentTree(tree);
         }
-        std::string exe = fs::canonical("/proc/self/exe").string();
+        // A copy of this program in the worker's own folder: the build folder may be
+        // unreadable to the worker's user (protectSecrets, or a private checkout).
+        const std::string exe = home + "/grader";
+        if (!fs::exists(exe)) fs::copy_file(fs::canonical("/proc/self/exe"), exe);
         Jail j;
         j.role = Role::GlWorker;
-        if (containment() == Containment::DroppedUser) {  // the build folder is unreadable to it
-            fs::copy_file(exe, home + "/grader", fs::copy_options::overwrite_existing);
-            exe = home + "/grader";
-        }
         j.readOnly = frameworkShaderFolders();
-        j.readOnly.push_back(exe);
         for (const char* folder : kLabDataFolders)
             if (fs::is_directory(sandbox::sourceRoot() + "/" + folder)) j.readOnly.push_back(sandbox::sourceRoot() + "/" + folder);
         j.writable = {home};
@@ -325,8 +321,12 @@ private:
         throw StudentCodeFailed("the GL worker running your shaders ended (" + r.describe(0) + ")" +
                                 (err.empty() ? "" : ":\n" + err));
     }
-    [[noreturn]] void timedOut(double seconds, std::vector<std::string> culprits) {
+    // The hang is in the lab's own student files among them (earlier labs' are the reference).
+    [[noreturn]] void timedOut(double seconds, const std::vector<std::string>& files) {
         stop();
+        std::vector<std::string> culprits;
+        for (const std::string& f : files)
+            if (labOfStudentFile(f) == config().lab) culprits.push_back(f);
         if (culprits.empty())
             for (const std::string& f : sandbox::studentFiles())
                 if (labOfStudentFile(f) == config().lab) culprits.push_back(f);

@@ -149,6 +149,13 @@ double secondsForStudentCode() {
     return std::max(kMinRunSeconds, limit);
 }
 
+bool leavesFolder(const std::string& path, const std::string& folder) {
+    std::error_code ec;
+    const fs::path real = fs::weakly_canonical(path, ec), root = fs::weakly_canonical(folder, ec);
+    const std::string inside = real.lexically_relative(root).generic_string();
+    return fs::is_symlink(path, ec) || inside.empty() || inside.rfind("..", 0) == 0;
+}
+
 bool haveReferenceSolutions() { return sandbox::isDirectory(sandbox::sourceRoot() + "/shaders/solutions"); }
 
 std::string referenceImageFolder() { return sandbox::sourceRoot() + "/" + kReferenceImages; }

@@ -65,6 +65,10 @@ std::vector<glm::vec4> evaluateGlsl(const std::vector<std::string>& includes, co
 std::vector<glm::vec4> evaluateGlslHere(const std::vector<std::string>& includes, const std::string& body,
                                         const std::vector<GpuCase>& cases);
 
+// Whether `path` (existing) is a link, or reached through a linked folder, or outside `folder`:
+// what a submission's link points to may be anything the grader can read.
+bool leavesFolder(const std::string& path, const std::string& folder);
+
 // "01_diffuse/diffuse.glsl" -> 1
 int labOfStudentFile(const std::string& relative);
 

@@ -224,9 +224,8 @@ const StudentBuild& compileStudentProgram(const StudentProgram& program) {
     const std::string key = file.path + "\n" + program.probe;
     if (auto it = builds.find(key); it != builds.end()) return it->second;
     StudentBuild& build = builds[key];
-    std::error_code ec;
-    if (fs::is_symlink(file.path, ec)) {
-        build.messages = file.shownAs + " is a link: submit the file itself";
+    if (!config().submission.empty() && leavesFolder(file.path, config().submission)) {
+        build.messages = file.shownAs + " is a link, or in a folder that is one: submit the file itself";
         return build;
     }
     if (!fs::is_regular_file(file.path)) {

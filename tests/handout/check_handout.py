@@ -1,0 +1,153 @@
+#!/usr/bin/python3
+"""Proves ./sandbox handout: the repository a student gets holds no line of any reference
+solution or C++ oracle, builds, runs lab 01, and its ./sandbox check 1 fails the starter and
+passes a correct submission; the instructor's commands and --solution say clearly that the
+reference is not there.
+
+    check_handout.py --root ROOT --build BUILD
+
+ROOT is the instructor's repository (in CI a fresh clone: the handout takes the files git
+tracks), BUILD its build folder. Exit 0 when every check passes.
+"""
+import argparse
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+# A solution's line shorter than this (stripped) is no secret: "}", "return n;".
+MIN_SECRET_CHARS = 12
+# Nor are directives, comments and declarations without code ("#include <glm/glm.hpp>",
+# "struct Material {"): a secret line computes something.
+NOT_CODE = ("#", "//", "/*", "*")
+CODE_MARKS = ("(", "=")
+ORACLE = re.compile(r"tests/graded/[^/]*oracle[^/]*\.h$")
+STEP_TIMEOUT_S = 1500
+failures = []
+
+
+def fail(text):
+    failures.append(text)
+    print("FAIL " + text)
+
+
+def lines_of(path):
+    try:
+        with open(path, encoding="utf-8") as f:
+            return [line.strip() for line in f]
+    except (UnicodeDecodeError, OSError):
+        return []
+
+
+def secret_lines(root):
+    """{stripped line: the file it comes from} of every line of code of every solution and
+    oracle, less the lines its starter has too (signatures, the task's comments)."""
+    secrets = {}
+    sources = []
+    for folder in ("shaders/solutions", "labs/solutions"):
+        for base, _, names in os.walk(os.path.join(root, folder)):
+            for name in names:
+                path = os.path.join(base, name)
+                rel = os.path.relpath(path, os.path.join(root, folder))
+                starter = os.path.join(root, "shaders" if folder.startswith("shaders") else "labs", rel)
+                sources.append((path, set(lines_of(starter))))
+    for base, _, names in os.walk(os.path.join(root, "tests", "graded")):
+        for name in names:
+            path = os.path.join(base, name)
+            if ORACLE.search(os.path.relpath(path, root).replace(os.sep, "/")):
+                sources.append((path, set()))
+    for path, starter in sources:
+        for line in lines_of(path):
+            code = not line.startswith(NOT_CODE) and any(mark in line for mark in CODE_MARKS)
+            if code and len(line) >= MIN_SECRET_CHARS and line not in starter:
+                secrets.setdefault(line, os.path.relpath(path, root))
+    return secrets
+
+
+def check_no_secrets(root, handout):
+    secrets = secret_lines(root)
+    if not secrets:
+        fail("found no solution lines to look for: the check could not fail")
+    for base, _, names in os.walk(handout):
+        for name in names:
+            path = os.path.join(base, name)
+            for number, line in enumerate(lines_of(path), 1):
+                if line in secrets:
+                    fail(f"{os.path.relpath(path, handout)}:{number} is a line of {secrets[line]}: {line}")
+    for gone in ("shaders/solutions", "labs/solutions", "tests/mistakes", "tests/tamper"):
+        if os.path.exists(os.path.join(handout, gone)):
+            fail(f"the handout has {gone}")
+    print(f"looked for {len(secrets)} solution and oracle lines in the handout")
+
+
+def sandbox(handout, *args, expect=0):
+    done = subprocess.run([os.path.join(handout, "sandbox"), *args], cwd=handout, capture_output=True, text=True,
+                          timeout=STEP_TIMEOUT_S, env=dict(os.environ, SANDBOX_BUILD_DIR=os.path.join(handout, "build")))
+    if done.returncode != expect:
+        fail(f"./sandbox {' '.join(args)} in the handout exited {done.returncode}, not {expect}:\n"
+             f"{done.stdout[-3000:]}\n{done.stderr[-3000:]}")
+    return done
+
+
+def check_score(handout, lab, want_full):
+    path = os.path.join(handout, "out", "check", lab, "results.json")
+    try:
+        with open(path, encoding="utf-8") as f:
+            results = json.load(f)
+    except (OSError, ValueError) as error:
+        fail(f"{path}: {error}")
+        return
+    score, top = results["score"], results["max_score"]
+    print(f"check of {lab} in the handout: {score}/{top} ({'correct submission' if want_full else 'starter'})")
+    if top == 0:
+        fail(f"the handout's check of {lab} has no public tests")
+    elif want_full and score != top:
+        lost = [f"{t['name']}: {t['output']}" for t in results["tests"] if t["status"] != "passed"]
+        fail(f"a correct {lab} gets {score}/{top} in the handout: " + "; ".join(lost))
+    elif not want_full and score >= top:
+        fail(f"the starter of {lab} gets full marks in the handout's check")
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--root", required=True)
+    parser.add_argument("--build", required=True)
+    args = parser.parse_args()
+    work = tempfile.mkdtemp(prefix="sandbox-check-handout-")
+    handout = os.path.join(work, "handout")
+    try:
+        made = subprocess.run([os.path.join(args.root, "sandbox"), "handout", handout], capture_output=True,
+                              text=True, timeout=STEP_TIMEOUT_S, env=dict(os.environ, SANDBOX_BUILD_DIR=args.build))
+        print(made.stdout.strip())
+        if made.returncode != 0:
+            fail(f"./sandbox handout exited {made.returncode}: {made.stderr.strip()}")
+            return 1
+        check_no_secrets(args.root, handout)
+
+        ran = sandbox(handout, "run", "01_diffuse", "--headless")
+        if ran.returncode == 0 and not os.path.isfile(os.path.join(handout, "out", "01_diffuse", "shaded.png")):
+            fail("./sandbox run 01_diffuse in the handout wrote no out/01_diffuse/shaded.png")
+        no_solution = sandbox(handout, "run", "01_diffuse", "--headless", "--solution", expect=2)
+        if "not in this handout" not in no_solution.stderr:
+            fail(f"--solution in the handout does not say the reference is not there: {no_solution.stderr.strip()}")
+        grade = sandbox(handout, "grade", expect=2)
+        if "no reference solutions" not in grade.stderr:
+            fail(f"./sandbox grade in the handout does not say why it cannot: {grade.stderr.strip()}")
+
+        sandbox(handout, "check", "1")
+        check_score(handout, "01_diffuse", want_full=False)
+        shutil.copy(os.path.join(args.root, "shaders", "solutions", "01_diffuse", "diffuse.glsl"),
+                    os.path.join(handout, "shaders", "01_diffuse", "diffuse.glsl"))
+        sandbox(handout, "check", "1")
+        check_score(handout, "01_diffuse", want_full=True)
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    print(f"{len(failures)} failed" if failures else "handout checks passed")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
