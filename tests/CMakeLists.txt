@@ -42,9 +42,9 @@ get_property(lab_targets GLOBAL PROPERTY SANDBOX_LAB_TARGETS)
 # The grader: the graded tests of every lab (graded/), the engine that runs them in child
 # processes and writes the results (grading/), and every lab, linked in to render in-process.
 # The result model and its writers are a library of their own, unit-tested without GL.
-add_library(grading_results STATIC grading/registry.cpp grading/results.cpp)
+add_library(grading_results STATIC grading/registry.cpp grading/results.cpp grading/worker_protocol.cpp)
 target_include_directories(grading_results PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/grading")
-target_link_libraries(grading_results PUBLIC GTest::gtest)
+target_link_libraries(grading_results PUBLIC GTest::gtest glm::glm)
 if(TARGET unit_tests)
   target_link_libraries(unit_tests PRIVATE grading_results)
 endif()
@@ -54,7 +54,6 @@ file(GLOB grader_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/grading/
                                            "${CMAKE_CURRENT_SOURCE_DIR}/grading/student_cpp.cpp"
                                            "${CMAKE_CURRENT_SOURCE_DIR}/grading/containment.cpp"
                                            "${CMAKE_CURRENT_SOURCE_DIR}/grading/gl_worker.cpp"
-                                           "${CMAKE_CURRENT_SOURCE_DIR}/grading/worker_protocol.cpp"
                                            "${CMAKE_CURRENT_SOURCE_DIR}/graded/*.cpp"
                                            "${CMAKE_CURRENT_SOURCE_DIR}/graded/public/*.cpp")
 # graded/probes/ holds the mains the grader builds with a student's C++ at grading time
