@@ -1,10 +1,11 @@
-// Lab 02's graded tests: 高光 Specular highlights (shaders/02_specular/specular.glsl).
+// Lab 02's hidden graded tests: 高光 Specular highlights (shaders/02_specular/specular.glsl).
 // halfVector and blinnPhongSpecular run on the GPU against the oracle (blinn_phong_oracle.h):
 //   h = (v + l) / |v + l|,   Ls = ks (I/r^2) max(0, n . h)^p   (no max(0, n . l) factor);
 // the lecture's claims are checked on the student's functions and renders: h bisects v and l,
 // it is the half vector and not Phong's reflection vector, the exponent p narrows the lobe,
 // Ls is linear in ks and falls off as I/r^2, nothing below the horizon, and the highlight
-// sits where n . h is largest; every view is compared with the reference solution.
+// sits where n . h is largest. Every view is compared with the reference solution by the
+// public tests (public/lab02_specular.cpp).
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -22,6 +23,7 @@
 #include "graded_support.h"
 #include "harness.h"
 #include "likely_mistake.h"
+#include "public/lab02_views.h"
 #include "registry.h"
 #include "render_pixels.h"
 #include "scene/sphere_scene.h"
@@ -30,10 +32,10 @@ namespace {
 
 using namespace grading;
 using namespace graded;
+using namespace lab02;
 namespace sc = sandbox::scene;
 using sandbox::Image;
 
-constexpr const char* kLab = "02_specular";
 const std::vector<std::string> kIncludes = {"02_specular/specular.glsl"};
 
 constexpr float kPi = 3.14159265f;
@@ -299,21 +301,6 @@ SpecularInput inHighlight(SpecularRandom& random, float maxExponent) {
     s.l = random.lightFor(s.v);
     s.n = random.around(oracle::halfVector(s.v, s.l), random.uniform(0.0f, halfWidth(s.p)));
     return s;
-}
-
-// ---- renders ----
-
-constexpr int kViewSize = 128;  // the one-sphere view
-sandbox::RenderSettings viewSettings(const std::string& view) {
-    // Panels of 48 to 96 pixels: enough for a highlight of p = 500 to show.
-    if (view == "ks_p_grid") return {192, 144};
-    if (view == "phong_vs_blinn") return {192, 96};
-    if (view == "cosine_power") return {320, 64};
-    return {kViewSize, kViewSize};
-}
-
-void expectView(const std::string& view, const std::string& whatItShows) {
-    expectViewMatchesReference(kLab, view, viewSettings(view), whatItShows);
 }
 
 }  // namespace
@@ -682,22 +669,4 @@ GRADED_TEST(Lab02, HighlightWhereNDotHIsLargest, 6) {
                       << where << ", but your brightest pixel is " << pixelName(yours, image.height) << ", "
                       << str(distance) << " pixels away. h = (v + l)/‖v + l‖ with v and l both pointing away from the "
                       << "surface, to the viewer and to the light.";
-}
-
-// ---- every view against the reference solution ----
-
-GRADED_TEST(Lab02, ImageShaded, 5) {
-    expectView("shaded", "Ld + Ls: the lab-01 sphere with a small white highlight on the upper left");
-}
-GRADED_TEST(Lab02, ImageKsPGrid, 5) {
-    expectView("ks_p_grid", "the lecture's grid: ks = 0.15, 0.4, 0.8 down the rows (brighter "
-                            "highlights), p = 10, 50, 150, 400 along the columns (smaller highlights)");
-}
-GRADED_TEST(Lab02, ImagePhongVsBlinn, 5) {
-    expectView("phong_vs_blinn", "Phong's max(0, R·v)^p on the left (not yours) and your Blinn-Phong "
-                                 "max(0, n·h)^p on the right, with the same p");
-}
-GRADED_TEST(Lab02, ImageCosinePower, 5) {
-    expectView("cosine_power", "余弦指数: the highlight alone (and a faint diffuse outline) for p = 1, 10, "
-                               "50, 150, 500, narrower from left to right");
 }
