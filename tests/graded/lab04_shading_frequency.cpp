@@ -1,14 +1,15 @@
-// Lab 04 — 着色频率 Shading frequencies, the GLSL part (60 points; the C++ part,
-// computeVertexNormals, is lab04_vertex_normals.cpp, 40): flat_shading.glsl,
-// gouraud_shading.glsl and phong_shading.glsl. faceNormal, interpolatedNormal and the three
-// shading functions run on the GPU against the oracle (blinn_phong_oracle.h). The renders are
-// checked against the lecture's claims pixel by pixel: every triangle of the scene (scene.h) is
-// ray-cast here, so each probe pixel knows its triangle, its barycentric weights and its world
+// Lab 04 — 着色频率 Shading frequencies, the GLSL part's hidden graded tests: flat_shading.glsl,
+// gouraud_shading.glsl and phong_shading.glsl (51 of the GLSL part's 60 points; the view
+// comparisons, 9, are public: public/lab04_shading_frequency.cpp; the C++ part,
+// computeVertexNormals, is lab04_vertex_normals.cpp, 40). faceNormal, interpolatedNormal and the
+// three shading functions run on the GPU against the oracle (blinn_phong_oracle.h). The renders
+// are checked against the lecture's claims pixel by pixel: every triangle of the scene (scene.h)
+// is ray-cast here, so each probe pixel knows its triangle, its barycentric weights and its world
 // position. Flat shading is one colour per triangle; Gouraud shading the barycentric blend of
 // the vertices' colours; Phong shading blinnPhong at every pixel with the interpolated,
 // re-normalised normal; on one large triangle Gouraud misses the highlight that Phong shows.
-// Every view is compared with the reference solution. The in-process lab uses the reference
-// computeVertexNormals, so none of these tests depends on the student's C++.
+// The in-process lab uses the reference computeVertexNormals, so none of these tests depends
+// on the student's C++.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -24,12 +25,12 @@
 
 #include "04_shading_frequency/scene.h"
 #include "blinn_phong_oracle.h"
-#include "core/error.h"
 #include "function_check.h"
 #include "graded_support.h"
 #include "geometry/mesh.h"
 #include "harness.h"
 #include "likely_mistake.h"
+#include "public/lab04_views.h"
 #include "registry.h"
 #include "scene/camera_uniforms.h"
 #include "scene/panels.h"
@@ -38,11 +39,10 @@
 namespace {
 
 using namespace grading;
+using namespace lab04;
 namespace sc = sandbox::scene;
 namespace sf = shading_frequency;
 using sandbox::Image;
-
-constexpr const char* kLab = "04_shading_frequency";
 
 // ---------------------------------------------------------------- generated inputs
 
@@ -350,22 +350,13 @@ void expectShading(const ShadingInputs& in, const char* file, const std::string&
 
 // ---------------------------------------------------------------- the scenes, ray-cast
 
-constexpr int kViewSize = 128;  // the one-sphere views
-const sandbox::RenderSettings kSphereView{kViewSize, kViewSize};
-using sc::PanelLayout;
-const sandbox::RenderSettings kHighlightView{sf::kHighlightLayout.columns * kViewSize, kViewSize};  // square panels
 constexpr int kRounding = 2;                  // 8-bit levels between the oracle and a render
 constexpr int kFlatSpread = 2;                // a flat triangle's colours: ±1/255
 constexpr size_t kLeastProbes = 200;          // the tests themselves must see enough pixels ...
 constexpr size_t kLeastHighlightPixels = 50;  // ... and of the highlight
 constexpr float kHighlightContrast = 0.2f;    // Phong above Gouraud, per channel, where the highlight is
 constexpr int kMaxLevel = 255;
-constexpr float kParallel = 1e-12f;     // |det| of a ray parallel to a triangle
-constexpr int kPanelSize = 64;          // a panel of the other multi-panel views
-constexpr int kFaceVsVertexPanel = 96;  // (a low-poly sphere's facets want a little more)
-sandbox::RenderSettings panels(const PanelLayout& layout, int size) {
-    return {layout.columns * size, layout.rows * size};
-}
+constexpr float kParallel = 1e-12f;           // |det| of a ray parallel to a triangle
 
 // What a view draws, in world space (scene.h), as the oracle needs it.
 struct Scene {
@@ -590,29 +581,6 @@ const RenderSuspect kMixedSpacesSuspect{
         const glm::vec3 n = glm::mat3(view) * oracle::renormalised(interpolatedNormalAt(s, h));
         return oracle::blinnPhong(s.material, s.light, s.Ia, p, n, glm::vec3(0.0f));
     }};
-
-// A student view; a shader that does not compile reads as the compiler's message, and where
-// it is the Gouraud vertex shader, with what may not be there.
-Image studentView(const std::string& view, const sandbox::RenderSettings& settings) {
-    try {
-        return renderView(kLab, view, Shaders::Student, settings);
-    } catch (const sandbox::ShaderError& e) {
-        const std::string message = e.what();
-        if (message.find("gouraud") == std::string::npos) throw;
-        throw sandbox::ShaderError(
-            message +
-            "\ngouraud_shading.glsl is compiled into the VERTEX shader gouraud.vert: there is no "
-            "dFdx/dFdy there, and no face normal. Gouraud shading lights each vertex with its "
-            "own vertex normal n (对每个顶点进行着色).");
-    }
-}
-
-void expectViewMatchesReference(const std::string& view, const sandbox::RenderSettings& settings,
-                                const std::string& whatItShows) {
-    const Image expected = renderView(kLab, view, Shaders::Reference, settings);
-    const auto result = imagesMatch(view, expected, studentView(view, settings));
-    if (!result) ADD_FAILURE() << result.message() << "\nThe " << view << " view shows " << whatItShows << ".";
-}
 
 // The pixels of the highlight view's triangle where Phong shading shows the highlight and
 // Gouraud does not (the oracle's), in panel coordinates: the same in both panels.
@@ -889,37 +857,4 @@ GRADED_TEST(Lab04, PhongShowsTheHighlight, 4) {
          "the highlight of Phong shading (at least " + std::to_string(int(kHighlightContrast * kMaxLevel)) +
              "/255 brighter than Gouraud's blend in every channel)",
          phongColour, kPhongSuspects});
-}
-
-// ---------------------------------------------------------------- every view against the reference
-
-GRADED_TEST(Lab04, ImageGrid, 2) {
-    expectViewMatchesReference("grid", panels(sf::kGridLayout, kPanelSize),
-                               "rows of coarse to fine spheres, columns flat, Gouraud and Phong shading");
-}
-GRADED_TEST(Lab04, ImageFlat, 1) {
-    expectViewMatchesReference("flat", kSphereView, "flat shading: one colour per triangle (flatShading)");
-}
-GRADED_TEST(Lab04, ImageGouraud, 1) {
-    expectViewMatchesReference("gouraud", kSphereView,
-                               "Gouraud shading: the vertices' colours blended (gouraudShading)");
-}
-GRADED_TEST(Lab04, ImagePhong, 1) {
-    expectViewMatchesReference("phong", kSphereView, "Phong shading: blinnPhong at every pixel (phongShading)");
-}
-GRADED_TEST(Lab04, ImageNormals, 2) {
-    expectViewMatchesReference(
-        "normals", panels(sf::kNormalsLayout, kPanelSize),
-        "the face normals (your faceNormal), the interpolated normals and the re-normalised ones "
-        "(your interpolatedNormal) as colours n·0.5 + 0.5");
-}
-GRADED_TEST(Lab04, ImageFaceVsVertex, 1) {
-    expectViewMatchesReference("face_vs_vertex", panels(sf::kFaceVsVertexLayout, kFaceVsVertexPanel),
-                               "a mesh without normals Phong shaded (your phongShading), with averaged face normals "
-                               "(the reference computeVertexNormals here) and with the sphere's own");
-}
-GRADED_TEST(Lab04, ImageHighlight, 1) {
-    expectViewMatchesReference(
-        "highlight", kHighlightView,
-        "one large triangle: Gouraud (left) misses the highlight, Phong shading (right) shows it");
 }

@@ -5,7 +5,9 @@
 // grader. Every answer is compared with the lecture's "simple scheme", computed here in double
 // precision: N_v = ΣN_i/‖ΣN_i‖ over the unit normals N_i of the non-degenerate faces around v.
 // A wrong answer is matched against the typical mistakes, which the message then names.
-// The GLSL part of lab 04 is graded in a file of its own (60 points; these tests are 40).
+// These tests are 40 points, all hidden: each needs the lecture's scheme computed here. The GLSL
+// part of lab 04 (60 points) is graded in lab04_shading_frequency.cpp and, its views,
+// public/lab04_shading_frequency.cpp.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
