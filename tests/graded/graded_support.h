@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/paths.h"
 #include "harness.h"
 
 namespace graded {
@@ -22,6 +23,15 @@ inline std::vector<glm::vec4> runStudent(const std::vector<std::string>& include
                                          const std::vector<grading::GpuCase>& cases) {
     grading::useShaders(grading::Shaders::Student);
     return grading::evaluateGlsl(includes, body, cases);
+}
+
+// Where a student sees the reference of a view: with --solution in the instructor's tree, in
+// the shipped reference images in a handout.
+inline std::string compareWithReference(const std::string& lab, const std::string& view) {
+    const std::string run = "./sandbox run " + lab + " --view " + view;
+    if (grading::haveReferenceSolutions()) return "Compare " + run + " with the same run with --solution.";
+    return "Compare " + run + " with " + grading::referenceImageFolder().substr(sandbox::sourceRoot().size() + 1) +
+           "/" + lab + "/ (report.html shows Expected | Yours | Difference).";
 }
 
 // One view of `lab` rendered with the student's shaders against the reference: on a

@@ -299,8 +299,7 @@ std::string whatViewShows(const std::string& view) {
 }
 
 void expectView(const std::string& view, const sandbox::RenderSettings& settings) {
-    expectViewMatchesReference(kLab, view, settings, whatViewShows(view),
-                               " Compare ./sandbox run 01_diffuse --view " + view + " with the same run with --solution.");
+    expectViewMatchesReference(kLab, view, settings, whatViewShows(view), " " + compareWithReference(kLab, view));
 }
 
 GRADED_TEST(Lab01, ImageShaded, 4) { expectView("shaded", {128, 128}); }
