@@ -61,6 +61,9 @@ public:
     const std::string& readErr();
     // Kills it and its tree, and waits for it: the result says how it had ended.
     ProcessResult end();
+    // Closes its stdin and gives it `seconds` to exit by itself (a worker finishing its
+    // writes), then end().
+    ProcessResult finish(double seconds);
     pid_t pid() const { return pid_; }
 
 private:

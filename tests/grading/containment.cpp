@@ -37,6 +37,7 @@ constexpr int kUidSlots = 400;
 constexpr int kRoles = 2;
 constexpr const char* kLeaseFolder = "/run/sandbox-grading";
 constexpr const char* kSlotVariable = "SANDBOX_JAIL_SLOT";
+constexpr const char* kCheckedVariable = "SANDBOX_CONTAINMENT_CHECKED";
 // Killing a user's processes: rounds of kill(-1) as that user until none is left.
 constexpr int kSweepRounds = 200;
 constexpr useconds_t kSweepPauseMicros = 1000;
@@ -240,10 +241,13 @@ Jailed jailAt(Containment level, const std::vector<std::string>& argv, const Jai
         if (prctl(PR_SET_SECCOMP, SECCOMP_MODE_FILTER, &fprog) != 0) return why = "seccomp", false;
         return true;
     };
-    o.killTree = [uid](pid_t pid) {
+    // With namespaces the kernel ends the jail's PID namespace with bubblewrap; without, every
+    // process of the jail's user is hunted down.
+    const bool sweep = uid && !namespaces;
+    o.killTree = [uid, sweep](pid_t pid) {
         kill(-pid, SIGKILL);
         kill(pid, SIGKILL);
-        if (uid) killUser(uid);
+        if (sweep) killUser(uid);
     };
     return result;
 }
@@ -273,6 +277,8 @@ Containment chooseLevel() {
     const char* forced = std::getenv("SANDBOX_CONTAINMENT");
     if (forced && *forced) {
         const Containment level = parseLevel(forced);
+        if (const char* checked = std::getenv(kCheckedVariable); checked && forced == std::string(checked))
+            return level;  // the grader's parent found that it works
         if (level == Containment::Namespaces && !bubblewrapWorks())
             throw std::runtime_error("SANDBOX_CONTAINMENT=namespaces: bubblewrap (" + std::string(kBubblewrap) +
                                      ") cannot make namespaces on this machine");
@@ -290,6 +296,7 @@ Containment containment() {
     static const Containment level = [] {
         const Containment chosen = chooseLevel();
         setenv("SANDBOX_CONTAINMENT", containmentName(chosen), 1);  // children need not probe again
+        setenv(kCheckedVariable, containmentName(chosen), 1);
         return chosen;
     }();
     return level;

@@ -31,6 +31,7 @@ namespace {
 
 // Start-up: a context on llvmpipe, on a busy machine.
 constexpr double kWorkerStartSeconds = 30.0;
+constexpr double kWorkerFinishSeconds = 5.0;
 // The worker lives for one lab's tests; each request has its test's time limit besides.
 constexpr double kWorkerCpuSeconds = 1800.0;
 // llvmpipe's JIT and its threads (one per core) need room of their own.
@@ -46,6 +47,19 @@ constexpr const char* kPassedEnvironment[] = {"SANDBOX_GL",       "SANDBOX_EGL_P
 constexpr const char* kLabDataFolders[] = {"assets"};
 constexpr const char* kSolutionsFolder = "solutions";
 constexpr const char* kStudentFileList = "student-files.txt";
+// Mesa's shader cache for the worker, kept between runs (compiling on llvmpipe is most of a
+// test's time): one per worker user, so that no other user's program can write to it.
+constexpr const char* kRootShaderCache = "/var/cache/sandbox-grading";
+constexpr const char* kUserShaderCache = "/.cache/sandbox-grading";
+
+std::string workerShaderCache() {
+    const unsigned uid = jailUid(Role::GlWorker);
+    const char* home = std::getenv("HOME");
+    const std::string dir = uid ? std::string(kRootShaderCache) + "/mesa-" + std::to_string(uid)
+                                : std::string(home && *home ? home : "/tmp") + kUserShaderCache;
+    fs::create_directories(dir);
+    return dir;
+}
 
 bool& workerFlag() {
     static bool flag = false;
@@ -238,6 +252,11 @@ class WorkerClient {
     using Clock = std::chrono::steady_clock;
 
 public:
+    // At the end of the tests the worker finishes by itself (Mesa writes its shader cache).
+    ~WorkerClient() {
+        if (child_) child_->finish(kWorkerFinishSeconds);
+    }
+
     Message request(Message m) {
         start();
         std::vector<std::string> skip;
@@ -260,28 +279,39 @@ public:
 
     void start() {
         if (child_) return;
-        const std::string home = scratchFolder() + "/gl-worker", tree = home + "/tree";
-        if (!fs::exists(tree)) {
+        const std::string home = scratchFolder() + "/gl-worker", tree = home + "/tree", root = home + "/root";
+        // The worker's own folder holds all it sees of the project: copies of this program, of
+        // the framework's shaders and the labs' data (the repository, its build folder or
+        // their parents may be closed to the worker's user: a checkout in /root,
+        // protectSecrets), and the student tree.
+        if (!prepared_) {
+            fs::remove_all(home);
             fs::create_directories(tree + "/shaders");
+            fs::create_directories(root + "/shaders");
             writeStudentTree(tree);
+            std::error_code linked;  // a link where it can be (the same file system), else a copy
+            fs::create_hard_link(fs::canonical("/proc/self/exe"), home + "/grader", linked);
+            if (linked) fs::copy_file(fs::canonical("/proc/self/exe"), home + "/grader");
+            for (const std::string& folder : frameworkShaderFolders())
+                fs::copy(folder, root + "/shaders/" + fs::path(folder).filename().string(), fs::copy_options::recursive);
+            for (const char* folder : kLabDataFolders)
+                if (fs::is_directory(sandbox::sourceRoot() + "/" + folder))
+                    fs::copy(sandbox::sourceRoot() + "/" + folder, root + "/" + folder, fs::copy_options::recursive);
+            prepared_ = true;
         }
-        // A copy of this program in the worker's own folder: the build folder may be
-        // unreadable to the worker's user (protectSecrets, or a private checkout).
         const std::string exe = home + "/grader";
-        if (!fs::exists(exe)) fs::copy_file(fs::canonical("/proc/self/exe"), exe);
         Jail j;
         j.role = Role::GlWorker;
-        j.readOnly = frameworkShaderFolders();
-        for (const char* folder : kLabDataFolders)
-            if (fs::is_directory(sandbox::sourceRoot() + "/" + folder)) j.readOnly.push_back(sandbox::sourceRoot() + "/" + folder);
-        j.writable = {home};
+        const std::string cache = workerShaderCache();
+        j.writable = {home, cache};
+        j.env["MESA_SHADER_CACHE_DIR"] = cache;
         j.workDir = home;
         j.limits.cpuSeconds = kWorkerCpuSeconds;
         j.limits.memoryBytes = kWorkerMemoryBytes;
         j.limits.processes = kWorkerProcesses;
         for (const char* name : kPassedEnvironment)
             if (const char* value = std::getenv(name)) j.env[name] = value;
-        j.env["SANDBOX_ROOT"] = sandbox::sourceRoot();
+        j.env["SANDBOX_ROOT"] = root;
         const Jailed jailed = jail({exe, "--gl-worker", tree}, j);
         child_ = std::make_unique<sandbox::ChildProcess>(jailed.argv, jailed.options);
         reader_ = {};
@@ -352,6 +382,7 @@ private:
     }
 
     std::unique_ptr<sandbox::ChildProcess> child_;
+    bool prepared_ = false;  // the worker's folder is ready
     MessageReader reader_;
     std::map<std::string, std::string> timedOut_;  // student file -> the test it timed out in
 };
