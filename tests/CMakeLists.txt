@@ -49,17 +49,26 @@ if(TARGET unit_tests)
   target_link_libraries(unit_tests PRIVATE grading_results)
 endif()
 
+# What the grader and its GL worker share: the harness, both ends of the worker, containment.
+pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)
+add_library(grading_engine STATIC grading/harness.cpp grading/gl_worker.cpp grading/containment.cpp)
+target_include_directories(grading_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/grading" "${CMAKE_SOURCE_DIR}/labs")
+target_link_libraries(grading_engine PUBLIC grading_results sandbox_common GTest::gtest PkgConfig::SECCOMP)
+
+# The GL worker (grading/gl_worker.h) runs student shaders jailed: a program of its own with
+# every lab and none of the graded tests.
+add_executable(grader_gl_worker grading/worker_main.cpp)
+target_link_libraries(grader_gl_worker PRIVATE grading_engine)
+
 file(GLOB grader_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/grading/grader_main.cpp"
-                                           "${CMAKE_CURRENT_SOURCE_DIR}/grading/harness.cpp"
                                            "${CMAKE_CURRENT_SOURCE_DIR}/grading/student_cpp.cpp"
-                                           "${CMAKE_CURRENT_SOURCE_DIR}/grading/containment.cpp"
-                                           "${CMAKE_CURRENT_SOURCE_DIR}/grading/gl_worker.cpp"
                                            "${CMAKE_CURRENT_SOURCE_DIR}/graded/*.cpp"
                                            "${CMAKE_CURRENT_SOURCE_DIR}/graded/public/*.cpp")
 # graded/probes/ holds the mains the grader builds with a student's C++ at grading time
 # (grading/student_cpp.h); they are never part of the grader itself.
 list(FILTER grader_sources EXCLUDE REGEX "/graded/probes/")
 add_executable(grader ${grader_sources})
+add_dependencies(grader grader_gl_worker)
 # The folder decides a graded test's visibility (grading/registry.h).
 file(GLOB public_graded_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/graded/public/*.cpp")
 set_source_files_properties(${public_graded_sources} PROPERTIES COMPILE_DEFINITIONS GRADED_PUBLIC_TEST)
@@ -76,22 +85,22 @@ list(JOIN grader_glm_includes "|" grader_glm_includes)  # a ';' would split the 
 target_compile_definitions(grader PRIVATE
   SANDBOX_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
   SANDBOX_GLM_INCLUDE_DIRS="${grader_glm_includes}")
-# Student code runs contained (grading/containment.h): bubblewrap at run time, libseccomp here.
-pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)
-target_link_libraries(grader PRIVATE grading_results sandbox_common GTest::gtest PkgConfig::SECCOMP)
-target_include_directories(grader PRIVATE "${CMAKE_SOURCE_DIR}/labs")
+target_link_libraries(grader PRIVATE grading_engine)
+# Both render every lab in-process: the grader the reference, the worker the student's.
 foreach(lab IN LISTS lab_targets)
   target_link_libraries(grader PRIVATE lab_${lab})
+  target_link_libraries(grader_gl_worker PRIVATE lab_${lab})
 endforeach()
-# A handout has no reference C++: its grader's GL worker renders the views with the student's
-# own C++ (the worker is jailed; the student checks their own work on their own machine). The
-# instructor's grader never links student C++.
+# A handout has no reference C++: its GL worker renders the views with the student's own C++
+# (the worker is jailed; the student checks their own work on their own machine). The
+# instructor's worker, and the grader itself, never link student C++.
 if(NOT EXISTS "${CMAKE_SOURCE_DIR}/labs/solutions")
   get_property(student_cpp_targets GLOBAL PROPERTY SANDBOX_STUDENT_CPP_TARGETS)
   foreach(target IN LISTS student_cpp_targets)
-    target_link_libraries(grader PRIVATE ${target})
+    target_link_libraries(grader_gl_worker PRIVATE ${target})
   endforeach()
 endif()
+set_target_properties(grader_gl_worker PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set_target_properties(grader PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
 # The grader's own proof that it can fail (solutions full marks, starters less, every

@@ -47,6 +47,8 @@ constexpr const char* kPassedEnvironment[] = {"SANDBOX_GL",       "SANDBOX_EGL_P
 constexpr const char* kLabDataFolders[] = {"assets"};
 constexpr const char* kSolutionsFolder = "solutions";
 constexpr const char* kStudentFileList = "student-files.txt";
+// Beside the grader in the build (tests/grading/worker_main.cpp).
+constexpr const char* kWorkerProgram = "grader_gl_worker";
 // Mesa's shader cache for the worker, kept between runs (compiling on llvmpipe is most of a
 // test's time): one per worker user, so that no other user's program can write to it.
 constexpr const char* kRootShaderCache = "/var/cache/sandbox-grading";
@@ -289,9 +291,10 @@ public:
             fs::create_directories(tree + "/shaders");
             fs::create_directories(root + "/shaders");
             writeStudentTree(tree);
+            const fs::path program = fs::canonical("/proc/self/exe").parent_path() / kWorkerProgram;
             std::error_code linked;  // a link where it can be (the same file system), else a copy
-            fs::create_hard_link(fs::canonical("/proc/self/exe"), home + "/grader", linked);
-            if (linked) fs::copy_file(fs::canonical("/proc/self/exe"), home + "/grader");
+            fs::create_hard_link(program, home + "/" + kWorkerProgram, linked);
+            if (linked) fs::copy_file(program, home + "/" + kWorkerProgram);
             for (const std::string& folder : frameworkShaderFolders())
                 fs::copy(folder, root + "/shaders/" + fs::path(folder).filename().string(), fs::copy_options::recursive);
             for (const char* folder : kLabDataFolders)
@@ -299,7 +302,7 @@ public:
                     fs::copy(sandbox::sourceRoot() + "/" + folder, root + "/" + folder, fs::copy_options::recursive);
             prepared_ = true;
         }
-        const std::string exe = home + "/grader";
+        const std::string exe = home + "/" + kWorkerProgram;
         Jail j;
         j.role = Role::GlWorker;
         const std::string cache = workerShaderCache();
@@ -312,7 +315,7 @@ public:
         for (const char* name : kPassedEnvironment)
             if (const char* value = std::getenv(name)) j.env[name] = value;
         j.env["SANDBOX_ROOT"] = root;
-        const Jailed jailed = jail({exe, "--gl-worker", tree}, j);
+        const Jailed jailed = jail({exe, tree}, j);
         child_ = std::make_unique<sandbox::ChildProcess>(jailed.argv, jailed.options);
         reader_ = {};
         const Clock::time_point deadline = after(kWorkerStartSeconds);

@@ -23,7 +23,8 @@ namespace grading {
 
 struct GpuCase;
 
-// The worker's side: `grader --gl-worker TREE`. Answers requests on stdin until it closes.
+// The worker's side: the program grader_gl_worker TREE (worker_main.cpp), which has none of
+// the graded tests. Answers requests on stdin until it closes.
 int runGlWorker(const std::string& tree);
 bool inGlWorker();
 

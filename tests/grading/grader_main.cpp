@@ -279,7 +279,6 @@ int runParent(const Arguments& a, const std::string& self) {
 
 int main(int argc, char** argv) {
     try {
-        if (argc == 3 && std::string(argv[1]) == "--gl-worker") return runGlWorker(argv[2]);
         const Arguments a = parseArguments(argc, argv);
         if (!a.childReport.empty()) return runChild(argc, argv, a);
         return runParent(a, fs::canonical("/proc/self/exe").string());

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Proves ./sandbox handout: the repository a student gets holds no line of any reference
 solution or C++ oracle, builds, runs lab 01, and its ./sandbox check 1 fails the starter and
-passes a correct submission; the instructor's commands and --solution say clearly that the
-reference is not there.
+passes a correct submission (so do checks 2 to 4, lab 04 with the student's C++); the
+instructor's commands and --solution say clearly that the reference is not there.
 
     check_handout.py --root ROOT --build BUILD
 
@@ -143,6 +143,24 @@ def main():
                     os.path.join(handout, "shaders", "01_diffuse", "diffuse.glsl"))
         sandbox(handout, "check", "1")
         check_score(handout, "01_diffuse", want_full=True)
+
+        # Lab 04 has the student's C++ too, which a handout's GL worker renders with: correct
+        # work in every lab, then lab 04's starter files, fail; its correct files pass.
+        shutil.copytree(os.path.join(args.root, "shaders", "solutions"), os.path.join(handout, "shaders"),
+                        dirs_exist_ok=True)
+        for lab in ("01_diffuse", "02_specular", "03_ambient"):
+            sandbox(handout, "check", lab[:2])
+            check_score(handout, lab, want_full=True)
+        starter = os.path.join(args.root, "shaders", "04_shading_frequency", "flat_shading.glsl")
+        shutil.copy(starter, os.path.join(handout, "shaders", "04_shading_frequency"))
+        sandbox(handout, "check", "4")
+        check_score(handout, "04_shading_frequency", want_full=False)
+        shutil.copytree(os.path.join(args.root, "shaders", "solutions", "04_shading_frequency"),
+                        os.path.join(handout, "shaders", "04_shading_frequency"), dirs_exist_ok=True)
+        shutil.copy(os.path.join(args.root, "labs", "solutions", "04_shading_frequency", "vertex_normals.cpp"),
+                    os.path.join(handout, "labs", "04_shading_frequency"))
+        sandbox(handout, "check", "4")
+        check_score(handout, "04_shading_frequency", want_full=True)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     print(f"{len(failures)} failed" if failures else "handout checks passed")
