@@ -218,7 +218,11 @@ Jailed jailAt(Containment level, const std::vector<std::string>& argv, const Jai
     const std::vector<sock_filter>* program = &filter();
     const std::string workDir = namespaces ? "" : j.workDir;
     o.inChild = [limits, processes, uid, program, workDir](const char*& why) {
-        if (!workDir.empty() && chdir(workDir.c_str()) != 0) return why = "chdir", false;
+        const auto failed = [&why](const char* step) {
+            why = step;
+            return false;
+        };
+        if (!workDir.empty() && chdir(workDir.c_str()) != 0) return failed("chdir");
         const rlim_t cpu = rlim_t(limits.cpuSeconds + 1.0);
         const std::pair<int, rlim_t> caps[] = {{RLIMIT_CPU, cpu},
                                                {RLIMIT_AS, rlim_t(limits.memoryBytes)},
@@ -228,17 +232,17 @@ Jailed jailAt(Containment level, const std::vector<std::string>& argv, const Jai
                                                {RLIMIT_CORE, 0}};
         for (const auto& [resource, value] : caps) {
             const rlimit r{value, value};
-            if (setrlimit(resource, &r) != 0) return why = "setrlimit", false;
+            if (setrlimit(resource, &r) != 0) return failed("setrlimit");
         }
         // Raw system calls: this thread is the only one after fork, and glibc's setuid()
         // would wait for the others.
         if (uid && (syscall(SYS_setgroups, 0, nullptr) != 0 || syscall(SYS_setresgid, uid, uid, uid) != 0 ||
                     syscall(SYS_setresuid, uid, uid, uid) != 0))
-            return why = "cannot become the student code's user", false;
+            return failed("cannot become the student code's user");
         if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) != 0)
-            return why = "prctl", false;
+            return failed("prctl");
         sock_fprog fprog{static_cast<unsigned short>(program->size()), const_cast<sock_filter*>(program->data())};
-        if (prctl(PR_SET_SECCOMP, SECCOMP_MODE_FILTER, &fprog) != 0) return why = "seccomp", false;
+        if (prctl(PR_SET_SECCOMP, SECCOMP_MODE_FILTER, &fprog) != 0) return failed("seccomp");
         return true;
     };
     // With namespaces the kernel ends the jail's PID namespace with bubblewrap; without, every
