@@ -42,7 +42,8 @@ get_property(lab_targets GLOBAL PROPERTY SANDBOX_LAB_TARGETS)
 # The grader: the graded tests of every lab (graded/), the engine that runs them in child
 # processes and writes the results (grading/), and every lab, linked in to render in-process.
 # The result model and its writers are a library of their own, unit-tested without GL.
-add_library(grading_results STATIC grading/registry.cpp grading/results.cpp grading/worker_protocol.cpp)
+add_library(grading_results STATIC grading/registry.cpp grading/diagnosis.cpp grading/results.cpp
+                                   grading/worker_protocol.cpp)
 target_include_directories(grading_results PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/grading")
 target_link_libraries(grading_results PUBLIC GTest::gtest glm::glm)
 if(TARGET unit_tests)

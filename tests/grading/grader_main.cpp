@@ -16,11 +16,13 @@
 #include <map>
 #include <sstream>
 #include <set>
+#include <stdexcept>
 
 #include "app/lab_registry.h"
 #include "core/error.h"
 #include "containment.h"
 #include "core/paths.h"
+#include "diagnosis.h"
 #include "gl_worker.h"
 #include "harness.h"
 #include "process/process.h"
@@ -280,6 +282,8 @@ int runParent(const Arguments& a, const std::string& self) {
 int main(int argc, char** argv) {
     try {
         if (argc == 3 && std::string(argv[1]) == "--gl-worker") return runGlWorker(argv[2]);
+        for (const std::string& test : diagnosesWithoutPublicTest())
+            throw std::logic_error("a diagnosis names " + test + ", which is not a public graded test");
         const Arguments a = parseArguments(argc, argv);
         if (!a.childReport.empty()) return runChild(argc, argv, a);
         return runParent(a, fs::canonical("/proc/self/exe").string());

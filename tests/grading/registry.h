@@ -10,7 +10,8 @@
 // (it ships in the handout and runs in a student's ./sandbox check; CMake compiles that
 // folder with GRADED_PUBLIC_TEST); every other graded test is hidden (the instructor's grade
 // only; in results.json, visible to students after the grades are published). A public test
-// must not need the reference solutions or a C++ oracle of a formula the student writes.
+// must not need the reference solutions or a C++ oracle of a formula the student writes; the
+// likely mistake behind its failure may come from a hidden file (diagnosis.h).
 #include <gtest/gtest.h>
 
 #include <string>
