@@ -1,13 +1,13 @@
-// Lab 04 — 着色频率 Shading frequencies, the C++ part: computeVertexNormals
-// (labs/04_shading_frequency/vertex_normals.h). The student's file is built with our probe
-// (probes/vertex_normals_probe.cpp) into a program of its own and run in a child process per
-// mesh (grading/student_cpp.h), so a compile error, a crash or a hang costs points, not the
-// grader. Every answer is compared with the lecture's "simple scheme", computed here in double
-// precision: N_v = ΣN_i/‖ΣN_i‖ over the unit normals N_i of the non-degenerate faces around v.
-// A wrong answer is matched against the typical mistakes, which the message then names.
-// These tests are 40 points, all hidden: each needs the lecture's scheme computed here. The GLSL
-// part of lab 04 (60 points) is graded in lab04_shading_frequency.cpp and, its views,
-// public/lab04_shading_frequency.cpp.
+// Lab 04 — 着色频率 Shading frequencies, the C++ part's hidden graded tests: computeVertexNormals
+// (labs/04_shading_frequency/vertex_normals.h), run as public/lab04_vertex_normals.h says, on
+// meshes where vertices share faces of every size and slope. Every answer is compared with the
+// lecture's "simple scheme", computed here in double precision: N_v = ΣN_i/‖ΣN_i‖ over the unit
+// normals N_i of the non-degenerate faces around v. A wrong answer is matched against the
+// typical mistakes, which the message then names; so are the answers of the public tests
+// (public/lab04_vertex_normals.cpp: one normal per vertex, unit length, unused vertices and
+// zero-area faces change nothing, cancelling normals, a single triangle), as their diagnoses
+// (grading/diagnosis.h). These tests are 24 of the C++ part's 40 points. The GLSL part of lab 04
+// (60 points) is lab04_shading_frequency.cpp and public/lab04_shading_frequency.cpp.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -24,45 +24,23 @@
 
 #include <glm/glm.hpp>
 
+#include "diagnosis.h"
 #include "geometry/mesh.h"
 #include "harness.h"
+#include "public/lab04_vertex_normals.h"
 #include "registry.h"
-#include "student_cpp.h"
 
 namespace {
 
 using namespace grading;
-using glm::dvec3;
-using glm::vec3;
-
-const StudentProgram kProgram{4, "04_shading_frequency", "vertex_normals.cpp",
-                              "tests/graded/probes/vertex_normals_probe.cpp"};
-const bool kBuiltBeforeTests = buildBeforeTests(kProgram);
+using namespace lab04;
 
 constexpr std::uint32_t kSeed = 20200311;
-// A unit normal computed in float is within ~1e-6 of the double-precision oracle (the
-// reference solution: 1.4e-7). The mistakes named below move some normal of each mesh that
-// catches them by 5e-3 or more (the least: area weighting on an icosphere, whose faces are
-// nearly equal), mostly by far more.
-constexpr double kNormalTolerance = 1e-4;
 // No face of these meshes is nearly degenerate: a face has exactly zero area, or both
 // ‖(b−a)×(c−a)‖ and the sine of its angle at a above these (the least here: 0.057 and 0.26),
 // so that whatever epsilon a student's "is it degenerate?" uses, the answer is the same.
 constexpr double kMinFaceCross = 1e-2;
 constexpr double kMinFaceSine = 1e-2;
-constexpr const char* kLectureScheme =
-    "计算每个顶点的法向量: 平均周围面法线 N_v = ΣN_i/‖ΣN_i‖, N_i the unit normals of the faces around v";
-
-struct Mesh {
-    std::string name;  // in messages
-    std::vector<vec3> positions;
-    std::vector<std::uint32_t> indices;
-    std::size_t triangles() const { return indices.size() / 3; }
-};
-
-std::string counted(std::size_t n, const char* one, const char* many) {
-    return std::to_string(n) + " " + (n == 1 ? one : many);
-}
 
 // ---------------------------------------------------------------- the oracle and the mistakes
 
@@ -155,21 +133,8 @@ const Diagnosis kMistakes[] = {
      "Your normals merge vertices that share a position: a mesh that duplicates a vertex (a cube's corners, a UV "
      "sphere's seam) wants a separate normal for each copy. Sum only the faces whose indices name this vertex."},
 };
-constexpr const char* kHint =
-    "Check, in the lecture's simple scheme: N_i = normalize((b−a)×(c−a)) for each face (a, b, c), "
-    "counter-clockwise seen from outside; ΣN_i over every face that uses the vertex; N_v = ΣN_i/‖ΣN_i‖ at the "
-    "end; a zero-area face adds nothing; (0, 0, 0) where ΣN_i = 0.";
 
 // ---------------------------------------------------------------- comparing
-
-bool finite(const vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
-bool closeTo(const dvec3& expected, const vec3& got) {
-    const double tolerance = kNormalTolerance * std::max(1.0, glm::length(expected));
-    for (int i = 0; i < 3; ++i)
-        if (!(std::abs(expected[i] - double(got[i])) <= tolerance)) return false;
-    return true;
-}
 
 bool agrees(const std::vector<dvec3>& expected, const std::vector<vec3>& got) {
     if (expected.size() != got.size()) return false;
@@ -178,143 +143,34 @@ bool agrees(const std::vector<dvec3>& expected, const std::vector<vec3>& got) {
     return true;
 }
 
-struct Usage {
-    std::size_t faces = 0, degenerateFaces = 0;
-};
-Usage usageOf(const Mesh& mesh, std::uint32_t vertex) {
-    Usage usage;
-    for (std::size_t t = 0; t < mesh.triangles(); ++t)
-        for (int k = 0; k < 3; ++k)
-            if (mesh.indices[3 * t + std::size_t(k)] == vertex) {
-                ++(degenerate(mesh, t) ? usage.degenerateFaces : usage.faces);
-                break;
-            }
-    return usage;
-}
-
-std::string describeVertex(const Mesh& mesh, std::uint32_t v) {
-    const Usage usage = usageOf(mesh, v);
-    std::ostringstream s;
-    s << "vertex " << v << " at " << str(mesh.positions[v]) << ", in " << counted(usage.faces, "face", "faces");
-    if (usage.degenerateFaces)
-        s << " and " << counted(usage.degenerateFaces, "degenerate (zero-area) one", "degenerate (zero-area) ones");
-    return s.str();
-}
-
-std::string whyNotFinite(const Mesh& mesh, std::uint32_t v, const dvec3& expected) {
-    if (usageOf(mesh, v).degenerateFaces)
-        return "A degenerate (zero-area) face has no normal: normalize((b−a)×(c−a)) of a zero vector is NaN (0/0). "
-               "Skip such a face; it adds nothing.";
-    if (expected == dvec3(0.0))
-        return "Here ΣN_i = 0 (no face uses the vertex, or its face normals cancel), and ΣN_i/‖ΣN_i‖ is 0/0 = NaN: "
-               "give such a vertex (0, 0, 0).";
-    return "The lecture's formula gives a finite unit normal here.";
-}
-
-std::string sizeMessage(const Mesh& mesh, std::size_t got) {
-    std::ostringstream s;
-    s << "computeVertexNormals returned " << got << " normals for the " << mesh.positions.size()
-      << " vertices of " << mesh.name << ": it must return one normal per vertex (positions.size()), (0, 0, 0) "
-      << "for a vertex that no face uses.";
-    const auto largest = std::max_element(mesh.indices.begin(), mesh.indices.end());
-    if (largest != mesh.indices.end() && got == std::size_t(*largest) + 1)
-        s << " Yours stops at the largest index, but the vertices after it need a normal too.";
-    if (got > 0 && got == mesh.triangles() && got != mesh.positions.size())
-        s << " Yours has one per triangle: those are face normals, not vertex normals.";
-    return s.str();
-}
-
-::testing::AssertionResult matchesLecture(const Mesh& mesh, const std::vector<vec3>& got) {
-    if (got.size() != mesh.positions.size()) return ::testing::AssertionFailure() << sizeMessage(mesh, got.size());
-    const std::vector<dvec3> expected = vertexNormals(mesh);
-    int wrong = 0, nonFinite = 0;
-    std::uint32_t shown = 0;
-    for (std::uint32_t v = 0; v < got.size(); ++v) {
-        if (!finite(got[v])) {
-            if (nonFinite++ == 0) shown = v;
-            ++wrong;
-        } else if (!closeTo(expected[v], got[v])) {
-            if (wrong++ == 0 && nonFinite == 0) shown = v;
-        }
-    }
-    if (wrong == 0) return ::testing::AssertionSuccess();
-    auto failure = ::testing::AssertionFailure();
-    failure << "computeVertexNormals is wrong for " << wrong << " of the " << got.size() << " vertices of "
-            << mesh.name;
-    if (nonFinite) failure << " (" << nonFinite << " of them NaN or Inf)";
-    failure << ". " << kLectureScheme << ".\nFor example " << describeVertex(mesh, shown) << ": expected "
-            << str(vec3(expected[shown])) << ", yours " << str(got[shown]);
-    if (finite(got[shown])) failure << " (length " << str(glm::length(got[shown])) << ")";
-    failure << ".\n";
-    if (nonFinite) return failure << whyNotFinite(mesh, shown, expected[shown]);
+// The typical mistake whose normals these are (kMistakes), "" when none is.
+std::string namedMistake(const Mesh& mesh, const std::vector<vec3>& got) {
     for (const Diagnosis& mistake : kMistakes)
-        if (agrees(vertexNormals(mesh, mistake.scheme), got)) return failure << mistake.message;
-    return failure << kHint;
+        if (agrees(vertexNormals(mesh, mistake.scheme), got)) return mistake.message;
+    return "";
 }
 
-// ---------------------------------------------------------------- running the student's function
-
-std::string probeInput(const Mesh& mesh) {
-    std::string text = "positions " + std::to_string(mesh.positions.size()) + "\n";
-    char line[128];
-    for (const vec3& p : mesh.positions) {
-        std::snprintf(line, sizeof line, "%a %a %a\n", double(p.x), double(p.y), double(p.z));
-        text += line;
-    }
-    text += "indices " + std::to_string(mesh.indices.size()) + "\n";
-    for (std::uint32_t i : mesh.indices) text += std::to_string(i) + "\n";
-    return text;
-}
-
-// "normals K" and K lines of three floats (hex, nan, inf), as the probe writes them.
-bool parseNormals(const std::string& output, std::vector<vec3>& normals) {
-    std::istringstream in(output);
-    std::string word, token;
-    std::size_t count = 0;
-    if (!(in >> word >> count) || word != "normals") return false;
-    normals.resize(count);
-    for (vec3& n : normals)
-        for (int i = 0; i < 3; ++i) {
-            if (!(in >> token)) return false;
-            char* end = nullptr;
-            n[i] = std::strtof(token.c_str(), &end);
-            if (end == token.c_str() || *end != '\0') return false;
-        }
-    return !(in >> token);
-}
-
-// Runs the student's computeVertexNormals on each mesh in turn and compares. A compile
-// error, crash, hang or exception fails the test and ends it.
+// Runs the student's computeVertexNormals on each mesh in turn and compares with the lecture's
+// scheme. A compile error, crash, hang or exception fails the test and ends it.
 void expectLectureNormals(const std::vector<Mesh>& meshes) {
-    const StudentBuild& build = compileStudentProgram(kProgram);
-    if (!build.built) {
-        ADD_FAILURE() << build.messages;
-        return;
-    }
     for (const Mesh& mesh : meshes) {
-        const StudentRun run = runStudentProgram(build, probeInput(mesh));
-        if (!run.failure.empty()) {
-            ADD_FAILURE() << "your computeVertexNormals " << run.failure << " on " << mesh.name << " ("
-                          << counted(mesh.positions.size(), "vertex", "vertices") << ", "
-                          << counted(mesh.triangles(), "triangle", "triangles") << ")";
-            return;
-        }
         std::vector<vec3> normals;
-        if (!parseNormals(run.output, normals)) {
-            ADD_FAILURE() << "the grader could not read what its probe wrote (a bug of the grader): " << run.output;
-            return;
-        }
-        if (const ::testing::AssertionResult result = matchesLecture(mesh, normals); !result)
-            ADD_FAILURE() << result.message();
+        if (!runStudentNormals(mesh, normals)) return;
+        Expected expected;
+        for (const dvec3& n : vertexNormals(mesh)) expected.normals.push_back(n);
+        const auto result = matchesExpected(mesh, normals, expected, [&] { return namedMistake(mesh, normals); });
+        if (!result) ADD_FAILURE() << result.message();
     }
 }
 
 // ---------------------------------------------------------------- the meshes
 
 // The grader's own meshes must keep kMinFaceCross and kMinFaceSine; a mesh that does not is
-// a bug of the grader.
+// a bug of the grader. Its zero-area faces are marked, for messages.
 Mesh checked(Mesh mesh) {
+    mesh.zeroArea.assign(mesh.triangles(), false);
     for (std::size_t t = 0; t < mesh.triangles(); ++t) {
+        mesh.zeroArea[t] = degenerate(mesh, t);
         const double cross = glm::length(faceCross(mesh, t));
         const double edges = glm::length(corner(mesh, t, 1) - corner(mesh, t, 0)) *
                              glm::length(corner(mesh, t, 2) - corner(mesh, t, 0));
@@ -430,18 +286,19 @@ std::vector<Mesh> projectMeshes() {
             cube()};
 }
 
-// ---------------------------------------------------------------- the tests
+// ---------------------------------------------------------------- the public tests' likely mistakes
 
-GRADED_TEST(Lab04, SingleTriangle, 4) {
-    expectLectureNormals({
-        checked({"the triangle (0,0,0), (1,0,0), (0,1,0) (its normal is +z)",
-                 {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}},
-                 {0, 1, 2}}),
-        checked({"a triangle in general position, listed from its second corner",
-                 {{1.7f, 0.4f, -0.2f}, {-0.4f, 1.1f, 0.9f}, {0.2f, -0.3f, 0.5f}},
-                 {2, 0, 1}}),
-    });
-}
+}  // namespace
+
+GRADED_DIAGNOSIS(Lab04, SingleTriangle, NormalsSeen, seen) { return namedMistake(seen.mesh, seen.normals); }
+GRADED_DIAGNOSIS(Lab04, DegenerateFaces, NormalsSeen, seen) { return namedMistake(seen.mesh, seen.normals); }
+GRADED_DIAGNOSIS(Lab04, UnusedVertices, NormalsSeen, seen) { return namedMistake(seen.mesh, seen.normals); }
+GRADED_DIAGNOSIS(Lab04, CancellingNormals, NormalsSeen, seen) { return namedMistake(seen.mesh, seen.normals); }
+GRADED_DIAGNOSIS(Lab04, OneNormalPerVertex, NormalsSeen, seen) { return namedMistake(seen.mesh, seen.normals); }
+
+namespace {
+
+// ---------------------------------------------------------------- the tests
 
 GRADED_TEST(Lab04, AveragesFaceNormals, 6) {
     expectLectureNormals({irregularPyramid(), irregularFan(), sharedRoof()});
@@ -461,63 +318,6 @@ GRADED_TEST(Lab04, RandomMeshes, 6) {
     std::vector<Mesh> meshes;
     for (const auto& size : sizes) meshes.push_back(randomTerrain(random, size[0], size[1]));
     expectLectureNormals(meshes);
-}
-
-GRADED_TEST(Lab04, DegenerateFaces, 4) {
-    // A square (0, 1, 2, 3) and a tilted face (2, 3, 4); among them zero-area faces: a repeated
-    // index, a face through three points on a line (vertex 5, in no other face, gets (0, 0, 0)),
-    // a face through two vertices at the same place (6 is where 0 is), one vertex three times.
-    Mesh withZeroArea = checked({"a mesh with zero-area faces among its faces",
-                                 {{0, 0, 0}, {2, 0, 0}, {0, 2, 0}, {2, 2, 0}, {1, 3, 1}, {2, 1, 0}, {0, 0, 0}},
-                                 {0, 0, 1, 0, 1, 2, 1, 5, 3, 1, 3, 2, 0, 6, 2, 2, 3, 4, 4, 4, 4}});
-    // One vertex three times: zero in float whatever the student's cross product (and FMA) is.
-    Mesh sphere = fromProject("makeIcosphere(1, 1) with a zero-area face (one vertex three times) after each face "
-                              "(they must change nothing)",
-                              sandbox::makeIcosphere(1.0f, 1));
-    std::vector<std::uint32_t> indices;
-    for (std::size_t t = 0; t < sphere.triangles(); ++t) {
-        const std::uint32_t* face = &sphere.indices[3 * t];
-        indices.insert(indices.end(), {face[0], face[1], face[2], face[1], face[1], face[1]});
-    }
-    sphere.indices = indices;
-    expectLectureNormals({withZeroArea, sphere});
-}
-
-GRADED_TEST(Lab04, UnusedVertices, 3) {
-    // Unused vertices before and between the used ones; the last vertex is used, so a result
-    // of the right size still needs (0, 0, 0) for them.
-    Mesh interleaved = fromProject("makeIcosphere(1, 1) with an unused vertex before each of its vertices",
-                                   sandbox::makeIcosphere(1.0f, 1));
-    std::vector<vec3> positions;
-    for (const vec3& p : interleaved.positions) positions.insert(positions.end(), {p * 2.0f, p});
-    for (std::uint32_t& i : interleaved.indices) i = 2 * i + 1;
-    interleaved.positions = positions;
-    expectLectureNormals({checked({"a triangle whose vertices 0 and 2 no face uses",
-                                   {{5, 5, 5}, {0, 0, 0}, {-1, 2, 3}, {1, 0, 0}, {0, 1, 0}},
-                                   {1, 3, 4}}),
-                          interleaved});
-}
-
-GRADED_TEST(Lab04, CancellingNormals, 2) {
-    // Exactly opposite face normals (axis-aligned, so exact in float): ΣN_i = 0 at the shared vertices.
-    expectLectureNormals({
-        checked({"one triangle listed twice, once in each winding",
-                 {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}},
-                 {0, 1, 2, 0, 2, 1}}),
-        checked({"two faces folded flat back to back along the edge 0-2 (vertices 0 and 2 cancel, 1 and 3 do not)",
-                 {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}},
-                 {0, 1, 2, 0, 3, 2}}),
-    });
-}
-
-GRADED_TEST(Lab04, OneNormalPerVertex, 3) {
-    expectLectureNormals({
-        checked({"a triangle followed by two vertices that no face uses",
-                 {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {3, 3, 3}, {4, 4, 4}},
-                 {0, 1, 2}}),
-        checked({"three vertices and no faces", {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {}}),
-        checked({"an empty mesh (no vertices, no faces)", {}, {}}),
-    });
 }
 
 }  // namespace
