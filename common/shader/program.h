@@ -19,9 +19,10 @@ namespace sandbox {
 struct ShaderSource;
 
 // Told of every program built and of every change of the current program, with the files
-// (stage files and includes) of that program. The grader's GL worker uses it to refuse a
-// student file that timed out earlier (`built` may throw ShaderError) and to know which files
-// a hang is in (GL runs a program's draws by the next change or read-back at the latest).
+// (stage files and includes) of that program. The grader's GL worker uses it to refuse to run
+// a student file that timed out earlier (`current` may throw; the draw does not happen) and to
+// know which files a hang is in (GL runs a program's draws by the next change or read-back at
+// the latest).
 struct ProgramObserver {
     std::function<void(const std::vector<std::string>& files)> built;
     std::function<void(const std::vector<std::string>& files)> current;

@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <regex>
 #include <set>
 
 #include "app/lab_registry.h"
@@ -149,15 +150,17 @@ private:
         return student;
     }
     void built(const std::vector<std::string>& files) {
+        send({{{"kind", "built"}, {"files", joinLines(studentFilesOf(files))}}});
+    }
+    // A program that would run a file that timed out is not run: a view that only builds it
+    // (a lab builds all its programs) still renders. The previous program's draws end here,
+    // so a hang there is still attributed to it.
+    void current(const std::vector<std::string>& files) {
         const std::vector<std::string> student = studentFilesOf(files);
         for (const std::string& f : student)
             if (skip_.count(f)) throw SkippedFile(f);
-        send({{{"kind", "built"}, {"files", joinLines(student)}}});
-    }
-    // The previous program's draws end here, so a hang there is still attributed to it.
-    void current(const std::vector<std::string>& files) {
         glFinish();
-        send({{{"kind", "using"}, {"files", joinLines(studentFilesOf(files))}}});
+        send({{{"kind", "using"}, {"files", joinLines(student)}}});
     }
 
     Message answer(const Message& request) {
@@ -239,6 +242,27 @@ void writeStudentTree(const std::string& tree) {
     }
 }
 
+// The names a GLSL body calls: "result = vec4(faceNormal(in0.xyz, in1.xyz), 0.0);" -> vec4, faceNormal.
+std::vector<std::string> calledNames(const std::string& body) {
+    static const std::regex call(R"(([A-Za-z_]\w*)\s*\()");
+    std::vector<std::string> names;
+    for (auto it = std::sregex_iterator(body.begin(), body.end(), call); it != std::sregex_iterator(); ++it)
+        names.push_back((*it)[1]);
+    return names;
+}
+
+// Whether a GLSL file defines function `name`: a line that starts with a type, then the name
+// ("vec3 faceNormal(vec3 dPdx, vec3 dPdy) {"), not a call ("return normalize(n);").
+bool defines(const std::string& file, const std::string& name) {
+    const std::regex definition("^\\s*(\\w+\\s+)+" + name + "\\s*\\(");
+    std::ifstream in(file);
+    for (std::string line; std::getline(in, line);) {
+        std::smatch m;
+        if (std::regex_search(line, m, definition) && m.str(0).find("return") == std::string::npos) return true;
+    }
+    return false;
+}
+
 std::string currentTestName() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     return info ? std::string(info->test_suite_name()) + "." + info->name() : "before the tests";
@@ -261,8 +285,16 @@ public:
 
     Message request(Message m) {
         start();
+        // A view runs every function of its files; a GLSL body only the functions it calls.
+        const bool evaluate = m.at("kind") == "evaluate";
+        const std::vector<std::string> calls = evaluate ? calledNames(m.at("body")) : std::vector<std::string>{};
+        for (const std::string& name : calls)
+            if (const auto it = timedOutFunctions_.find(name); it != timedOutFunctions_.end())
+                throw StudentCodeFailed("your " + name + " timed out earlier (in " + it->second +
+                                        "), so this test did not run it again");
         std::vector<std::string> skip;
-        for (const auto& [file, test] : timedOut_) skip.push_back(file);
+        for (const auto& [file, timeout] : timedOut_)
+            if (!evaluate || timeout.inView) skip.push_back(file);
         m.fields["skip"] = joinLines(skip);
         const double seconds = secondsForStudentCode();
         const Clock::time_point deadline = after(seconds);
@@ -270,7 +302,7 @@ public:
         std::vector<std::string> current, built;
         for (;;) {
             std::optional<Message> reply = receive(deadline);
-            if (!reply) timedOut(seconds, current.empty() ? built : current);
+            if (!reply) timedOut(seconds, current.empty() ? built : current, calls);
             const std::string& kind = reply->at("kind");
             if (kind == "using") current = splitLines(reply->at("files"));
             else if (kind == "built") for (const std::string& f : splitLines(reply->at("files"))) built.push_back(f);
@@ -282,6 +314,7 @@ public:
     void start() {
         if (child_) return;
         const std::string home = scratchFolder() + "/gl-worker", tree = home + "/tree", root = home + "/root";
+        tree_ = tree;
         // The worker's own folder holds all it sees of the project: copies of this program, of
         // the framework's shaders and the labs' data (the repository, its build folder or
         // their parents may be closed to the worker's user: a checkout in /root,
@@ -355,7 +388,10 @@ private:
                                 (err.empty() ? "" : ":\n" + err));
     }
     // The hang is in the lab's own student files among them (earlier labs' are the reference).
-    [[noreturn]] void timedOut(double seconds, const std::vector<std::string>& files) {
+    // `calls`: the names a GLSL body called (none for a view); those that the culprit files
+    // define are not run again, nor the files in views.
+    [[noreturn]] void timedOut(double seconds, const std::vector<std::string>& files,
+                               const std::vector<std::string>& calls) {
         stop();
         std::vector<std::string> culprits;
         for (const std::string& f : files)
@@ -363,7 +399,13 @@ private:
         if (culprits.empty())
             for (const std::string& f : sandbox::studentFiles())
                 if (labOfStudentFile(f) == config().lab) culprits.push_back(f);
-        for (const std::string& f : culprits) timedOut_.emplace(f, currentTestName());
+        std::vector<std::string> functions;
+        for (const std::string& name : calls)
+            for (const std::string& f : culprits)
+                if (defines(tree_ + "/shaders/" + f, name)) functions.push_back(name);
+        const bool inView = functions.empty();
+        for (const std::string& f : culprits) timedOut_.emplace(f, TimeOut{currentTestName(), inView});
+        for (const std::string& name : functions) timedOutFunctions_.emplace(name, currentTestName());
         throw StudentCodeFailed("your shader timed out after " + str(float(seconds)) + " s in " + listed(culprits) +
                                 " (a loop that never ends?); this lab's later tests that use it fail at once");
     }
@@ -374,7 +416,7 @@ private:
             const std::string& file = reply.at("file");
             const auto it = timedOut_.find(file);
             throw StudentCodeFailed("your " + listed({file}) + " timed out earlier (in " +
-                                    (it == timedOut_.end() ? std::string("another test") : it->second) +
+                                    (it == timedOut_.end() ? std::string("another test") : it->second.test) +
                                     "), so this test did not run it again");
         }
         throw std::runtime_error(reply.at("message"));
@@ -387,7 +429,13 @@ private:
     std::unique_ptr<sandbox::ChildProcess> child_;
     bool prepared_ = false;  // the worker's folder is ready
     MessageReader reader_;
-    std::map<std::string, std::string> timedOut_;  // student file -> the test it timed out in
+    struct TimeOut {
+        std::string test;  // where it timed out
+        bool inView;       // in a view (or a body whose function is unknown): the whole file is suspect
+    };
+    std::map<std::string, TimeOut> timedOut_;                // student file ->
+    std::map<std::string, std::string> timedOutFunctions_;  // function -> the test it timed out in
+    std::string tree_;
 };
 
 WorkerClient& client() {
