@@ -196,8 +196,8 @@ private:
 
 // ---------------------------------------------------------------- the grader's side
 
-// The student files as the worker sees them (see gl_worker.h); a file that is a link, or
-// leaves the submission by one, becomes a shader error naming it.
+// The student files as the worker sees them (see gl_worker.h); a file that is a link, or is
+// reached through one, or is not a file, becomes a shader error naming it.
 void writeStudentTree(const std::string& tree) {
     const Config& c = config();
     const std::string root = sandbox::sourceRoot(), solutions = root + "/shaders/solutions/";
@@ -214,13 +214,12 @@ void writeStudentTree(const std::string& tree) {
         fs::create_directories(to.parent_path());
         std::error_code ec;
         if (!fs::exists(fs::symlink_status(from, ec))) continue;
-        const fs::path real = fs::weakly_canonical(from, ec);
-        const fs::path inside = fs::weakly_canonical(fs::path(studentRoot) / "shaders", ec);
-        const bool contained = reference || (!fs::is_symlink(from) && real.lexically_relative(inside).native().rfind("..", 0) != 0);
-        if (contained && fs::is_regular_file(from)) {
+        const std::string refused = reference ? "" : linkRefusal(studentRoot, from.string(), "shaders/" + f);
+        if (refused.empty() && fs::is_regular_file(from)) {
             fs::copy_file(from, to, fs::copy_options::overwrite_existing);
         } else {
-            std::ofstream(to) << "#error shaders/" << f << " is a link or not a file: submit the file itself\n";
+            const std::string why = refused.empty() ? "shaders/" + f + " is not a file: submit the file itself" : refused;
+            std::ofstream(to) << "#error " << why << "\n";
         }
     }
 }

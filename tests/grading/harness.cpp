@@ -140,6 +140,20 @@ sandbox::Context& glContext() {
 
 int labOfStudentFile(const std::string& relative) { return std::atoi(relative.substr(0, relative.find('_')).c_str()); }
 
+std::string linkRefusal(const std::string& root, const std::string& path, const std::string& shownAs) {
+    const fs::path relative = fs::path(path).lexically_normal().lexically_relative(fs::path(root).lexically_normal());
+    fs::path at = root;
+    for (const fs::path& part : relative) {
+        at /= part;
+        std::error_code ec;
+        if (!fs::is_symlink(at, ec)) continue;
+        if (at == fs::path(path)) return shownAs + " is a link: submit the file itself";
+        return shownAs + " is reached through " + at.lexically_relative(root).generic_string() +
+               ", a link: submit the files themselves";
+    }
+    return "";
+}
+
 double secondsForStudentCode() {
     itimerval timer{};
     if (getitimer(ITIMER_REAL, &timer) != 0) return kStudentRunSeconds;

@@ -68,6 +68,11 @@ std::vector<glm::vec4> evaluateGlslHere(const std::vector<std::string>& includes
 // "01_diffuse/diffuse.glsl" -> 1
 int labOfStudentFile(const std::string& relative);
 
+// Why the student file `path`, below the folder `root` (a submission), is not the student's
+// own: it is a symbolic link, or a folder on its way from `root` is one (to the reference
+// solutions, say). "" when neither; `shownAs` names the file in the sentence.
+std::string linkRefusal(const std::string& root, const std::string& path, const std::string& shownAs);
+
 // What is left of the current graded test's time (this process's alarm, the grader's
 // --test-timeout) less a margin, for student code run on its behalf, so that the test reports
 // a hang itself and the lab's other tests still run; without an alarm, kStudentRunSeconds.

@@ -224,9 +224,11 @@ const StudentBuild& compileStudentProgram(const StudentProgram& program) {
     const std::string key = file.path + "\n" + program.probe;
     if (auto it = builds.find(key); it != builds.end()) return it->second;
     StudentBuild& build = builds[key];
-    std::error_code ec;
-    if (fs::is_symlink(file.path, ec)) {
-        build.messages = file.shownAs + " is a link: submit the file itself";
+    const Config& c = config();
+    const bool inSubmission = !c.submission.empty() && file.path.rfind(c.submission + "/", 0) == 0;
+    const std::string link = linkRefusal(inSubmission ? c.submission : sandbox::sourceRoot(), file.path, file.shownAs);
+    if (!link.empty()) {
+        build.messages = link;
         return build;
     }
     if (!fs::is_regular_file(file.path)) {
