@@ -269,10 +269,11 @@ public:
         std::string exe = fs::canonical("/proc/self/exe").string();
         Jail j;
         j.role = Role::GlWorker;
-        if (containment() == Containment::DroppedUser) {  // the build folder is unreadable to it
-            fs::copy_file(exe, home + "/grader", fs::copy_options::overwrite_existing);
-            exe = home + "/grader";
-        }
+        // A copy of its own: the build folder is unreadable to its user once a dropped-user run
+        // protected it (protectSecrets, which leaves it so), and bubblewrap, as that user, must
+        // reach the program's path too.
+        fs::copy_file(exe, home + "/grader", fs::copy_options::overwrite_existing);
+        exe = home + "/grader";
         j.readOnly = frameworkShaderFolders();
         j.readOnly.push_back(exe);
         for (const char* folder : kLabDataFolders)
