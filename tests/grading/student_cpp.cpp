@@ -142,14 +142,15 @@ std::vector<std::pair<int, std::string>> splicedLines(const std::string& text) {
 // (and glm's): "file:line: ..." for the student, or "" when there is none. The jail would stop
 // it anyway; this says why, in the student's terms.
 std::string refusedInclude(const std::string& text, const std::string& shownAs, const std::string& labDir) {
-    // # or the digraph %:, comments allowed before "include".
-    static const std::regex directive(R"(^\s*(#|%:)\s*(/\*.*?\*/\s*)*include\b\s*(.*)$)");
+    // # or the digraph %:, comments allowed before "include"; GCC's #include_next and #import
+    // read a file as #include does.
+    static const std::regex directive(R"(^\s*(#|%:)\s*(/\*.*?\*/\s*)*(include|include_next|import)\b\s*(.*)$)");
     static const std::regex argument(R"(^(["<])([^">]*)[">]\s*(//.*|/\*.*)?$)");
     for (const auto& [line, content] : splicedLines(text)) {
         std::smatch d, a;
         if (!std::regex_match(content, d, directive)) continue;
-        const std::string where = shownAs + ":" + std::to_string(line) + ": #include " + d[3].str();
-        const std::string arg = d[3];
+        const std::string where = shownAs + ":" + std::to_string(line) + ": #" + d[3].str() + " " + d[4].str();
+        const std::string arg = d[4];
         if (!std::regex_match(arg, a, argument))
             return where + ": write #include \"header.h\" or #include <header>, a name, not a macro";
         const fs::path name(a[2].str());
