@@ -155,8 +155,11 @@ private:
         const std::string includer = out_.files[includerIndex];
         refuseEscapingName(includer, lineNo, name);
         const std::vector<std::string> candidates = includeCandidates(includer, name);
-        const auto found = std::find_if(candidates.begin(), candidates.end(),
-                                        [](const std::string& c) { return fs::is_regular_file(c); });
+        // A file this process may not look at (the grader's, to a jailed user) is not there either.
+        const auto found = std::find_if(candidates.begin(), candidates.end(), [](const std::string& c) {
+            std::error_code ec;
+            return fs::is_regular_file(c, ec);
+        });
         if (found == candidates.end()) {
             // Watched by hot reload: creating the file retries the build.
             out_.files.insert(out_.files.end(), candidates.begin(), candidates.end());
