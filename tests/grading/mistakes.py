@@ -56,6 +56,7 @@ class Mistake:
     name: str        # no_clamp
     header: list     # the header's lines, without their line ends
     diffs: list      # FileDiff
+    keys: tuple = HEADER_KEYS  # the header keys it may have (a caller's own besides, see parse)
 
     @property
     def full_name(self):
@@ -72,7 +73,7 @@ class Mistake:
         """(key, value) for each header line that is not a comment, in order."""
         for line in self.header:
             key, _, value = line.strip().partition(":")
-            if key in HEADER_KEYS:
+            if key in self.keys:
                 yield key, value.strip()
 
     @property
@@ -115,8 +116,10 @@ def _lines(text):
     return lines if lines[-1] else lines[:-1]
 
 
-def parse(path):
-    """The Mistake in a .patch file, its lab from the folder it is in (NN_lab)."""
+def parse(path, extra_keys=()):
+    """The Mistake in a .patch file, its lab from the folder it is in (NN_lab). extra_keys: header
+    keys of the caller's own besides HEADER_KEYS (tests/tamper/'s link:)."""
+    keys = HEADER_KEYS + tuple(extra_keys)
     lab = os.path.basename(os.path.dirname(os.path.abspath(path)))
     name = os.path.basename(path).removesuffix(".patch")
     if not re.fullmatch(r"\d\d_\w+", lab) or not path.endswith(".patch"):
@@ -127,10 +130,10 @@ def parse(path):
     while lines and not lines[0].startswith(("--- ", "diff ")):
         line = lines.pop(0)
         header.append(line)
-        if line.strip() and not line.startswith("#") and line.strip().partition(":")[0] not in HEADER_KEYS:
+        if line.strip() and not line.startswith("#") and line.strip().partition(":")[0] not in keys:
             raise PatchError(f"{path}:{len(header)}: '{line}' is neither a header line (# a comment, "
-                             f"or {', '.join(k + ':' for k in HEADER_KEYS)}) nor '--- a/FILE'")
-    return Mistake(path, lab, name, header, _Reader(path, lines, len(header) + 1).diffs())
+                             f"or {', '.join(k + ':' for k in keys)}) nor '--- a/FILE'")
+    return Mistake(path, lab, name, header, _Reader(path, lines, len(header) + 1).diffs(), keys)
 
 
 class _Reader:
