@@ -97,3 +97,14 @@ add_test(NAME mistakes
          COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/grading/check_mistakes.py"
                  --root "${CMAKE_SOURCE_DIR}")
 set_tests_properties(mistakes PROPERTIES TIMEOUT 120)
+
+# Every defence of the grader against a real attack (tests/tamper/README.md): hostile
+# submissions that read the reference solutions, forge results.json, end the probe early,
+# exhaust processes, memory or output, or reach the network must each cost only their own
+# tests, under the containment chosen here and under the fallback without namespaces.
+add_test(NAME tamper
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/tamper/run_tamper.py" --grader $<TARGET_FILE:grader>)
+add_test(NAME tamper.dropped-user
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/tamper/run_tamper.py" --grader $<TARGET_FILE:grader>)
+set_tests_properties(tamper tamper.dropped-user PROPERTIES TIMEOUT 1800 SKIP_RETURN_CODE 77)
+set_tests_properties(tamper.dropped-user PROPERTIES ENVIRONMENT "SANDBOX_CONTAINMENT=dropped-user")
