@@ -140,6 +140,20 @@ sandbox::Context& glContext() {
 
 int labOfStudentFile(const std::string& relative) { return std::atoi(relative.substr(0, relative.find('_')).c_str()); }
 
+std::string linkRefusal(const std::string& root, const std::string& path, const std::string& shownAs) {
+    const fs::path relative = fs::path(path).lexically_normal().lexically_relative(fs::path(root).lexically_normal());
+    fs::path at = root;
+    for (const fs::path& part : relative) {
+        at /= part;
+        std::error_code ec;
+        if (!fs::is_symlink(at, ec)) continue;
+        if (at == fs::path(path)) return shownAs + " is a link: submit the file itself";
+        return shownAs + " is reached through " + at.lexically_relative(root).generic_string() +
+               ", a link: submit the files themselves";
+    }
+    return "";
+}
+
 double secondsForStudentCode() {
     itimerval timer{};
     if (getitimer(ITIMER_REAL, &timer) != 0) return kStudentRunSeconds;
@@ -147,13 +161,6 @@ double secondsForStudentCode() {
     if (left <= 0.0) return kStudentRunSeconds;
     const double limit = std::floor((left - kReportMarginSeconds) / kLimitResolutionSeconds) * kLimitResolutionSeconds;
     return std::max(kMinRunSeconds, limit);
-}
-
-bool leavesFolder(const std::string& path, const std::string& folder) {
-    std::error_code ec;
-    const fs::path real = fs::weakly_canonical(path, ec), root = fs::weakly_canonical(folder, ec);
-    const std::string inside = real.lexically_relative(root).generic_string();
-    return fs::is_symlink(path, ec) || inside.empty() || inside.rfind("..", 0) == 0;
 }
 
 bool haveReferenceSolutions() { return sandbox::isDirectory(sandbox::sourceRoot() + "/shaders/solutions"); }
