@@ -42,6 +42,7 @@ constexpr const char* kCheckedVariable = "SANDBOX_CONTAINMENT_CHECKED";
 constexpr int kSweepRounds = 200;
 constexpr useconds_t kSweepPauseMicros = 1000;
 constexpr const char* kChildPath = "/usr/bin:/bin";
+constexpr const char* kSharedFolders[] = {"/tmp", "/var/tmp", "/dev/shm"};
 
 bool isRoot() { return geteuid() == 0; }
 
@@ -116,6 +117,18 @@ void killUser(unsigned uid) {
         }
         if (!alive) return;
         usleep(kSweepPauseMicros);
+    }
+}
+
+// What a jail user left in the folders every user may write (without namespaces the jail
+// shares them): the next run's student code must not find it.
+void removeFilesOf(unsigned uid) {
+    for (const char* shared : kSharedFolders) {
+        std::error_code ec;
+        for (const auto& entry : fs::directory_iterator(shared, ec)) {
+            struct stat st{};
+            if (lstat(entry.path().c_str(), &st) == 0 && st.st_uid == uid) fs::remove_all(entry.path(), ec);
+        }
     }
 }
 
@@ -344,7 +357,10 @@ unsigned jailUid(Role role) { return uidFor(containment(), role); }
 
 void endJailedProcesses() {
     for (Role role : {Role::GlWorker, Role::StudentCpp})
-        if (const unsigned uid = jailUid(role)) killUser(uid);
+        if (const unsigned uid = jailUid(role)) {
+            killUser(uid);
+            removeFilesOf(uid);
+        }
 }
 
 void protectSecrets(const std::vector<std::string>& paths) {

@@ -257,8 +257,22 @@ void protectGraderFiles(const Arguments& a, const std::string& self) {
                              fs::path(self).parent_path().parent_path().string(), fs::absolute(a.out).string()});
 }
 
+// The run's scratch folder: every child's is made in it, and it goes when the run ends.
+class RunScratch {
+public:
+    RunScratch() : path_(makeScratchFolder()) { setenv(kRunScratchVariable, path_.c_str(), 1); }
+    ~RunScratch() {
+        std::error_code ignored;
+        fs::remove_all(path_, ignored);
+    }
+
+private:
+    std::string path_;
+};
+
 int runParent(const Arguments& a, const std::string& self) {
     const auto start = std::chrono::steady_clock::now();
+    const RunScratch scratch;
     fs::create_directories(a.out + "/images");
     const Containment level = containment();
     jailUid(Role::GlWorker);  // leases this run's users; the children inherit them

@@ -1,7 +1,11 @@
 #include "harness.h"
 
+#include <sys/stat.h>
 #include <sys/time.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <cmath>
 #include <cstdio>
@@ -48,6 +52,8 @@ constexpr double kMinRunSeconds = 0.1;
 // Time limits are rounded down to this, so that messages read "timed out after 2.5 s".
 constexpr double kLimitResolutionSeconds = 0.1;
 constexpr const char* kReferenceImages = "tests/graded/reference-images";
+// Jail users may pass through a scratch folder to the folders of their own in it, not list it.
+constexpr mode_t kScratchMode = 0711;
 
 // A float texture of one input per case, row by row.
 GLuint uploadInputs(const std::vector<GpuCase>& cases, int which, int width, int height) {
@@ -66,9 +72,7 @@ GLuint uploadInputs(const std::vector<GpuCase>& cases, int which, int width, int
 // This process's scratch folder for harness shaders, removed when the process exits.
 class ScratchFolder {
 public:
-    ScratchFolder() : path_(fs::temp_directory_path() / ("sandbox-grading-" + std::to_string(::getpid()))) {
-        fs::create_directories(path_);
-    }
+    ScratchFolder() : path_(makeScratchFolder()) {}
     ~ScratchFolder() {
         std::error_code ignored;
         fs::remove_all(path_, ignored);
@@ -80,6 +84,16 @@ private:
 };
 
 }  // namespace
+
+std::string makeScratchFolder() {
+    const char* run = std::getenv(kRunScratchVariable);
+    const std::string parent = run && *run ? std::string(run) : fs::temp_directory_path().string();
+    std::string name = parent + "/sandbox-grading-XXXXXX";
+    if (!mkdtemp(name.data()))
+        throw std::runtime_error("cannot make a scratch folder in " + parent + ": " + std::strerror(errno));
+    chmod(name.c_str(), kScratchMode);
+    return name;
+}
 
 std::string scratchFolder() {
     static const ScratchFolder folder;

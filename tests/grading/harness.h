@@ -26,8 +26,13 @@ struct Config {
 void setConfig(const Config& config);
 const Config& config();
 
-// This process's scratch folder (harness shaders, student builds), removed when it exits.
+// This process's scratch folder (harness shaders, student builds, the GL worker's folder),
+// removed when it exits. A new folder (mkdtemp: never one that exists already, which student
+// code of an earlier run could have planted), inside $SANDBOX_GRADER_SCRATCH when the grader's
+// parent set it (the parent removes that, with what a child ended by its alarm left).
 std::string scratchFolder();
+std::string makeScratchFolder();  // a new one, as above; the caller removes it
+inline constexpr const char* kRunScratchVariable = "SANDBOX_GRADER_SCRATCH";
 
 // The headless GL context of this process ($SANDBOX_GL, default egl), made on first use.
 sandbox::Context& glContext();
