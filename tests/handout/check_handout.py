@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Proves ./sandbox handout: the repository a student gets holds no line of any reference
-solution or C++ oracle, builds, runs lab 01, and its ./sandbox check 1 fails the starter and
+solution or C++ oracle, builds, runs every lab, and its ./sandbox check 1 fails the starter and
 passes a correct submission (so do checks 2 to 4, lab 04 with the student's C++); the
 instructor's commands and --solution say clearly that the reference is not there.
 
@@ -130,6 +130,9 @@ def main():
         ran = sandbox(handout, "run", "01_diffuse", "--headless")
         if ran.returncode == 0 and not os.path.isfile(os.path.join(handout, "out", "01_diffuse", "shaded.png")):
             fail("./sandbox run 01_diffuse in the handout wrote no out/01_diffuse/shaded.png")
+        for lab in sorted(os.listdir(os.path.join(handout, "labs"))):
+            if re.match(r"\d\d_", lab):
+                sandbox(handout, "run", lab, "--headless")  # every lab runs, with its starters
         no_solution = sandbox(handout, "run", "01_diffuse", "--headless", "--solution", expect=2)
         if "not in this handout" not in no_solution.stderr:
             fail(f"--solution in the handout does not say the reference is not there: {no_solution.stderr.strip()}")
