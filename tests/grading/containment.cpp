@@ -41,6 +41,7 @@ constexpr const char* kCheckedVariable = "SANDBOX_CONTAINMENT_CHECKED";
 // Killing a user's processes: rounds of kill(-1) as that user until none is left.
 constexpr int kSweepRounds = 200;
 constexpr useconds_t kSweepPauseMicros = 1000;
+constexpr int kKillerFound = 0, kKillerFoundNone = 1, kKillerFailed = 2;  // the killer's exit codes
 constexpr const char* kChildPath = "/usr/bin:/bin";
 constexpr const char* kSharedFolders[] = {"/tmp", "/var/tmp", "/dev/shm"};
 
@@ -106,10 +107,13 @@ void killUser(unsigned uid) {
     for (int round = 0; round < kSweepRounds; ++round) {
         const pid_t killer = fork();
         if (killer == 0) {
-            if (syscall(SYS_setresuid, uid, uid, uid) == 0) kill(-1, SIGKILL);
-            _exit(0);
+            if (syscall(SYS_setresuid, uid, uid, uid) != 0) _exit(kKillerFailed);
+            _exit(kill(-1, SIGKILL) == 0 ? kKillerFound : kKillerFoundNone);
         }
-        if (killer > 0) waitpid(killer, nullptr, 0);
+        int status = 0;
+        if (killer > 0) waitpid(killer, &status, 0);
+        // ESRCH: the user has no process at all (the usual end), so /proc need not be read.
+        if (killer > 0 && WIFEXITED(status) && WEXITSTATUS(status) == kKillerFoundNone) return;
         bool alive = false;
         for (const ProcEntry& p : processesOf(uid)) {
             if (p.state == 'Z' && p.parent == getpid()) waitpid(p.pid, nullptr, WNOHANG);

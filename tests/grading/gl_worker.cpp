@@ -312,7 +312,22 @@ public:
         }
     }
 
+    // Starts the worker (if it is not running) and waits until it is ready.
     void start() {
+        spawn();
+        if (ready_) return;
+        const Clock::time_point deadline = after(kWorkerStartSeconds);
+        std::optional<Message> ready = receive(deadline);
+        if (!ready || ready->at("kind") != "ready") {
+            const std::string why = ready && ready->has("message") ? ready->at("message") : "it did not answer";
+            stop();
+            throw std::runtime_error("the grader's GL worker could not start: " + why);
+        }
+        ready_ = true;
+    }
+
+    // Starts the worker without waiting for it: it makes its context while this process does too.
+    void spawn() {
         if (child_) return;
         const std::string home = scratchFolder() + "/gl-worker", tree = home + "/tree", root = home + "/root";
         tree_ = tree;
@@ -352,13 +367,7 @@ public:
         const Jailed jailed = jail({exe, tree}, j);
         child_ = std::make_unique<sandbox::ChildProcess>(jailed.argv, jailed.options);
         reader_ = {};
-        const Clock::time_point deadline = after(kWorkerStartSeconds);
-        std::optional<Message> ready = receive(deadline);
-        if (!ready || ready->at("kind") != "ready") {
-            const std::string why = ready && ready->has("message") ? ready->at("message") : "it did not answer";
-            stop();
-            throw std::runtime_error("the grader's GL worker could not start: " + why);
-        }
+        ready_ = false;
     }
 
 private:
@@ -384,6 +393,7 @@ private:
     [[noreturn]] void died() {
         const sandbox::ProcessResult r = child_->end();
         child_.reset();
+        ready_ = false;
         std::string err = r.err.size() > kShownStderrChars ? r.err.substr(r.err.size() - kShownStderrChars) : r.err;
         throw StudentCodeFailed("the GL worker running your shaders ended (" + r.describe(0) + ")" +
                                 (err.empty() ? "" : ":\n" + err));
@@ -425,10 +435,12 @@ private:
     void stop() {
         if (child_) child_->end();
         child_.reset();
+        ready_ = false;
     }
 
     std::unique_ptr<sandbox::ChildProcess> child_;
     bool prepared_ = false;  // the worker's folder is ready
+    bool ready_ = false;     // the worker said so
     MessageReader reader_;
     struct TimeOut {
         std::string test;  // where it timed out
@@ -448,6 +460,8 @@ class StartWorker : public ::testing::Environment {
 public:
     void SetUp() override {
         try {
+            client().spawn();
+            glContext();  // this process's own, for the reference, while the worker makes its
             client().start();
         } catch (const std::exception&) {
             // The first test that needs it tries again and reports why.
