@@ -36,6 +36,13 @@ void setIncludeRoots(const std::vector<std::string>& dirs) {
 }
 const std::vector<std::string>& includeRoots() { return includeRootList(); }
 
+bool nameLeavesFolder(const std::string& name) {
+    const std::filesystem::path p(name);
+    for (const std::filesystem::path& part : p)
+        if (part == "..") return true;
+    return p.is_absolute();
+}
+
 std::string sourceRoot() {
     if (const char* env = std::getenv("SANDBOX_ROOT"); env && *env) return env;
     return SANDBOX_SOURCE_ROOT;

@@ -27,6 +27,8 @@ std::optional<std::string> shaderOverride(const std::string& relative);
 // and the framework's shader folders: a student's #include then names a file by a relative
 // name without "..", and no reference solution or other file outside them, even by a link.
 void setIncludeRoots(const std::vector<std::string>& dirs);
+// Whether an #include's name leaves the folder it is looked up in: absolute, or with a "..".
+bool nameLeavesFolder(const std::string& name);
 const std::vector<std::string>& includeRoots();
 // The root-relative names of the student files: exactly the files in shaders/solutions/ (in a
 // handout, which has none, the list shaders/student-files.txt that ./sandbox handout wrote).

@@ -208,18 +208,10 @@ const std::string& ChildProcess::readErr() {
 ProcessResult ChildProcess::finish(double seconds) {
     if (in_ >= 0) close(in_), in_ = -1;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    int status = 0;
     while (!ended_ && std::chrono::steady_clock::now() < deadline) {
-        if (waitpid(pid_, &status, WNOHANG) == pid_) {
-            ended_ = true;
-            setResult(result_, status, exitCodeCarriesSignal_);
-            killTree_(pid_);  // what it left behind
-            readErr();
-            result_.err = errText_;
-            for (int* fd : {&out_, &err_})
-                if (*fd >= 0) close(*fd), *fd = -1;
-            return result_;
-        }
+        siginfo_t info{};
+        // WNOWAIT only looks: end() reaps it and kills what it left behind.
+        if (waitid(P_PID, id_t(pid_), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid_) break;
         readErr();
         usleep(kPollMs * 1000);
     }

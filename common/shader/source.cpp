@@ -189,11 +189,7 @@ private:
 
     // With include roots (the grader's), a name is relative and stays below its folder.
     static void refuseEscapingName(const std::string& includer, int lineNo, const std::string& name) {
-        if (includeRoots().empty()) return;
-        const fs::path p(name);
-        bool up = false;
-        for (const fs::path& part : p) up = up || part == "..";
-        if (p.is_absolute() || up)
+        if (!includeRoots().empty() && nameLeavesFolder(name))
             throw errorAt(includer, lineNo, "cannot include \"" + name + "\": name a file of your lab's folder or "
                                             "of the framework (e.g. \"common/shading_inputs.glsl\"), without an "
                                             "absolute path or \"..\"");

@@ -167,19 +167,6 @@ const std::vector<sock_filter>& filter() {
     return program;
 }
 
-std::uint64_t processesOfThisUser() {
-    std::uint64_t count = 0;
-    if (DIR* proc = opendir("/proc")) {
-        while (dirent* e = readdir(proc))
-            if (e->d_name[0] >= '1' && e->d_name[0] <= '9') {
-                struct stat st{};
-                if (stat((std::string("/proc/") + e->d_name).c_str(), &st) == 0 && st.st_uid == getuid()) ++count;
-            }
-        closedir(proc);
-    }
-    return count;
-}
-
 // The system folders every jail sees read-only: /usr and /etc, and /bin, /lib... as they are
 // here (links into /usr on a merged-/usr system, folders elsewhere).
 void addSystemFolders(std::vector<std::string>& args) {
@@ -231,7 +218,7 @@ Jailed jailAt(Containment level, const std::vector<std::string>& argv, const Jai
 
     // Without a user of its own, the process limit counts the caller's other processes too.
     const Limits limits = j.limits;
-    const std::uint64_t processes = limits.processes + (uid ? 0 : processesOfThisUser());
+    const std::uint64_t processes = limits.processes + (uid ? 0 : processesOf(getuid()).size());
     const std::vector<sock_filter>* program = &filter();
     const std::string workDir = namespaces ? "" : j.workDir;
     o.inChild = [limits, processes, uid, program, workDir](const char*& why) {

@@ -79,12 +79,6 @@ void writeAll(int fd, const std::string& bytes) {
     }
 }
 
-std::string replaceAll(std::string text, const std::string& from, const std::string& to) {
-    for (std::size_t at = text.find(from); !from.empty() && at != std::string::npos; at = text.find(from, at + to.size()))
-        text.replace(at, from.size(), to);
-    return text;
-}
-
 // The framework's shader folders: every folder of the shader root but the solutions.
 std::vector<std::string> frameworkShaderFolders() {
     std::vector<std::string> folders;
@@ -204,7 +198,7 @@ private:
     }
     Message error(const std::string& kind, const std::string& message) const {
         // The student's files by the names of their repository, not of the worker's tree.
-        return {{{"kind", "error"}, {"class", kind}, {"message", replaceAll(message, shaders_, "shaders/")}}};
+        return {{{"kind", "error"}, {"class", kind}, {"message", renamePaths(message, {{shaders_, "shaders/"}})}}};
     }
     void send(const Message& m) { writeAll(protocol_, encode(m)); }
 
@@ -262,11 +256,6 @@ bool defines(const std::string& file, const std::string& name) {
         if (std::regex_search(line, m, definition) && m.str(0).find("return") == std::string::npos) return true;
     }
     return false;
-}
-
-std::string currentTestName() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    return info ? std::string(info->test_suite_name()) + "." + info->name() : "before the tests";
 }
 
 std::string listed(const std::vector<std::string>& files) {

@@ -4,12 +4,12 @@
 #include <sys/time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
-#include <cstring>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -54,6 +54,8 @@ constexpr double kLimitResolutionSeconds = 0.1;
 constexpr const char* kReferenceImages = "tests/graded/reference-images";
 // Jail users may pass through a scratch folder to the folders of their own in it, not list it.
 constexpr mode_t kScratchMode = 0711;
+// 32-bit FNV-1a, which names a reference image rendered with --set values.
+constexpr std::uint32_t kFnvOffsetBasis = 2166136261u, kFnvPrime = 16777619u;
 
 // A float texture of one input per case, row by row.
 GLuint uploadInputs(const std::vector<GpuCase>& cases, int which, int width, int height) {
@@ -185,9 +187,9 @@ std::string referenceImageName(const std::string& lab, const std::string& view, 
     std::string name = lab + "/" + view + "_" + std::to_string(settings.width) + "x" + std::to_string(settings.height) +
                        "_f" + std::to_string(settings.frames);
     if (!settings.sets.empty()) {
-        std::uint32_t hash = 2166136261u;  // FNV-1a of the --set values, in order
+        std::uint32_t hash = kFnvOffsetBasis;  // FNV-1a of the --set values, in order
         for (const std::string& s : settings.sets)
-            for (const char c : s + "\n") hash = (hash ^ std::uint8_t(c)) * 16777619u;
+            for (const char c : s + "\n") hash = (hash ^ std::uint8_t(c)) * kFnvPrime;
         char hex[16];
         std::snprintf(hex, sizeof hex, "_%08x", hash);
         name += hex;
@@ -317,6 +319,27 @@ std::vector<ImageArtefact>& currentImages() {
            << label << ": " << r.badPixels << " pixels (" << percent.str()
            << "%) differ from the reference by more than " << options.channelTolerance
            << "/255 (worst difference " << r.maxChannelDiff << "/255); see the Difference image in report.html";
+}
+
+std::string renamePaths(const std::string& text, const std::vector<std::pair<std::string, std::string>>& names) {
+    std::string result;
+    for (std::size_t i = 0; i < text.size();) {
+        const auto match = std::find_if(names.begin(), names.end(), [&](const auto& name) {
+            return !name.first.empty() && text.compare(i, name.first.size(), name.first) == 0;
+        });
+        if (match == names.end()) {
+            result += text[i++];
+        } else {
+            result += match->second;
+            i += match->first.size();
+        }
+    }
+    return result;
+}
+
+std::string currentTestName() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    return info ? std::string(info->test_suite_name()) + "." + info->name() : "another test";
 }
 
 std::string str(float v) {

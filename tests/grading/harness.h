@@ -101,6 +101,11 @@ struct ImageArtefact {
 std::vector<ImageArtefact>& currentImages();
 
 // ---- messages ----
+// `text` with, at each position, the first of `names` that starts there replaced (paths of
+// the grader's scratch folders by the names the student knows).
+std::string renamePaths(const std::string& text, const std::vector<std::pair<std::string, std::string>>& names);
+// "Lab04.FaceNormal", the graded test running now; "another test" outside one.
+std::string currentTestName();
 std::string str(float v);
 std::string str(const glm::vec3& v);
 std::string str(const glm::vec4& v);

@@ -76,23 +76,6 @@ std::string readOutputFile(const std::string& path) {
     return text;
 }
 
-// At each position, the first of `names` that starts there is replaced.
-std::string renamePaths(const std::string& text, const std::vector<std::pair<std::string, std::string>>& names) {
-    std::string result;
-    for (std::size_t i = 0; i < text.size();) {
-        const auto match = std::find_if(names.begin(), names.end(), [&](const auto& name) {
-            return !name.first.empty() && text.compare(i, name.first.size(), name.first) == 0;
-        });
-        if (match == names.end()) {
-            result += text[i++];
-        } else {
-            result += match->second;
-            i += match->first.size();
-        }
-    }
-    return result;
-}
-
 std::string shortened(std::string text) {
     while (!text.empty() && text.back() == '\n') text.pop_back();
     if (text.size() <= kMaxCompilerMessageChars) return text;
@@ -154,9 +137,7 @@ std::string refusedInclude(const std::string& text, const std::string& shownAs, 
         if (!std::regex_match(arg, a, argument))
             return where + ": write #include \"header.h\" or #include <header>, a name, not a macro";
         const fs::path name(a[2].str());
-        bool up = false;
-        for (const fs::path& part : name) up = up || part == "..";
-        if (name.is_absolute() || up)
+        if (sandbox::nameLeavesFolder(name.string()))
             return where + " leaves your file's folder: include the lab's headers by their name "
                            "(\"vertex_normals.h\") and the system's and glm's with <...>";
         if (a[1] == "\"" && !fs::is_regular_file(fs::path(labDir) / name))
@@ -186,11 +167,6 @@ void copyBuildInputs(const StudentProgram& program, const StudentFile& file, con
 std::map<std::string, std::string>& timedOutPrograms() {
     static std::map<std::string, std::string> programs;
     return programs;
-}
-
-std::string currentTestName() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    return info ? std::string(info->test_suite_name()) + "." + info->name() : "another test";
 }
 
 class BuildEnvironment : public ::testing::Environment {
