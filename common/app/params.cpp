@@ -14,7 +14,8 @@ const char* typeName(const Params::Value& v) {
         case 0: return "number";
         case 1: return "whole number";
         case 2: return "bool (true/false/1/0)";
-        default: return "vec3 (x,y,z or one number)";
+        case 3: return "vec3 (x,y,z or one number)";
+        default: return "text";
     }
 }
 
@@ -23,6 +24,7 @@ std::string format(const Params::Value& v) {
     if (auto f = std::get_if<float>(&v)) out << *f;
     else if (auto i = std::get_if<int>(&v)) out << *i;
     else if (auto b = std::get_if<bool>(&v)) out << (*b ? "true" : "false");
+    else if (auto t = std::get_if<std::string>(&v)) out << *t;
     else {
         const glm::vec3 c = std::get<glm::vec3>(v);
         out << c.x << "," << c.y << "," << c.z;
@@ -58,6 +60,7 @@ bool parseValue(const std::string& text, Params::Value& value) {
         if (text == "false" || text == "0") return *b = false, true;
         return false;
     }
+    if (auto t = std::get_if<std::string>(&value)) return *t = text, true;
     glm::vec3& c = std::get<glm::vec3>(value);
     std::vector<std::string> parts;
     std::stringstream in(text);
@@ -110,6 +113,9 @@ float Params::getFloat(const std::string& name) const { return std::get<float>(e
 int Params::getInt(const std::string& name) const { return std::get<int>(entry(name).value); }
 bool Params::getBool(const std::string& name) const { return std::get<bool>(entry(name).value); }
 glm::vec3 Params::getVec3(const std::string& name) const { return std::get<glm::vec3>(entry(name).value); }
+const std::string& Params::getString(const std::string& name) const {
+    return std::get<std::string>(entry(name).value);
+}
 
 std::string Params::describe() const {
     std::ostringstream out;

@@ -12,7 +12,8 @@ namespace sandbox {
 
 class Params {
 public:
-    using Value = std::variant<float, int, bool, glm::vec3>;
+    // A text value (a file path, say) is a std::string: a bare "..." literal would become a bool.
+    using Value = std::variant<float, int, bool, glm::vec3, std::string>;
 
     void declare(const std::string& name, Value defaultValue, const std::string& description);
     // Parses "name=value"; throws UsageError naming the argument, the name or the type.
@@ -22,6 +23,7 @@ public:
     int getInt(const std::string& name) const;
     bool getBool(const std::string& name) const;
     glm::vec3 getVec3(const std::string& name) const;  // "0.5" sets all three components
+    const std::string& getString(const std::string& name) const;  // any text, even empty
 
     std::string describe() const;  // one line per parameter, for --help
     bool empty() const { return entries_.empty(); }

@@ -37,6 +37,7 @@ GpuMesh::GpuMesh(const MeshData& mesh) {
                                     " indices are more than one draw call takes");
     }
     indexCount_ = mesh.indices.size();
+    vertexCount_ = mesh.vertexCount();
 
     glGenVertexArrays(1, &vertexArray_);
     glGenBuffers(1, &vertexBuffer_);
@@ -73,6 +74,7 @@ GpuMesh& GpuMesh::operator=(GpuMesh&& other) noexcept {
         vertexBuffer_ = std::exchange(other.vertexBuffer_, 0);
         indexBuffer_ = std::exchange(other.indexBuffer_, 0);
         indexCount_ = std::exchange(other.indexCount_, 0);
+        vertexCount_ = std::exchange(other.vertexCount_, 0);
     }
     return *this;
 }
@@ -85,6 +87,14 @@ void GpuMesh::release() {
     glDeleteBuffers(1, &indexBuffer_);
     vertexArray_ = vertexBuffer_ = indexBuffer_ = 0;
     indexCount_ = 0;
+    vertexCount_ = 0;
+}
+
+void GpuMesh::drawPoints() const {
+    if (vertexCount_ == 0) return;
+    glBindVertexArray(vertexArray_);
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(vertexCount_));
+    glBindVertexArray(0);
 }
 
 void GpuMesh::draw() const {

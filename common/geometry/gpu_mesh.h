@@ -25,6 +25,8 @@ public:
 
     // Draws the triangles with whatever program is in use.
     void draw() const;
+    // Draws every vertex as one point, the indices unused (e.g. one point per texel).
+    void drawPoints() const;
     size_t indexCount() const { return indexCount_; }
 
 private:
@@ -34,6 +36,7 @@ private:
     GLuint vertexBuffer_ = 0;
     GLuint indexBuffer_ = 0;
     size_t indexCount_ = 0;
+    size_t vertexCount_ = 0;
 };
 
 }  // namespace sandbox

@@ -7,8 +7,8 @@
 
 namespace sandbox::scene {
 
-ShadingLab::ShadingLab(ShadingStage stage, std::string fragmentShader)
-    : stage_(stage), fragmentShader_(std::move(fragmentShader)) {}
+ShadingLab::ShadingLab(ShadingStage stage, std::string fragmentShader, std::string vertexShader)
+    : stage_(stage), fragmentShader_(std::move(fragmentShader)), vertexShader_(std::move(vertexShader)) {}
 
 OrbitCamera ShadingLab::defaultCamera(const std::string&) const { return sphereCamera(); }
 
@@ -18,7 +18,7 @@ void ShadingLab::declareParams(Params& params) {
 }
 
 void ShadingLab::setup(App& app) {
-    lit_ = &app.loadProgram(kWorldVertexShader, fragmentShader_);
+    lit_ = &app.loadProgram(vertexShader_, fragmentShader_);
     meshes_ = std::make_unique<ShapeMeshes>();
     std::map<std::string, OrbitCamera> cameras;
     for (const View& view : views()) cameras.emplace(view.name, defaultCamera(view.name));

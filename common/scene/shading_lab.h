@@ -1,6 +1,6 @@
 #pragma once
 // The base of the Blinn-Phong labs (01_diffuse, 02_specular, 03_ambient, and later labs that
-// shade the same way): one lit program (common/world.vert + the lab's fragment shader), the
+// shade the same way): one lit program (common/world.vert, or the lab's own, + the lab's fragment shader), the
 // shape meshes, one orbit camera per view, and the lighting from the --set parameters of
 // the lab's stage. A lab adds its name, its views and draw(); everything else is here, so
 // its main.cpp shows only what it teaches.
@@ -22,7 +22,8 @@ public:
     void render(App& app, const View& view) final;
 
 protected:
-    ShadingLab(ShadingStage stage, std::string fragmentShader);
+    // The lit program is vertexShader + fragmentShader (root-relative shader paths).
+    ShadingLab(ShadingStage stage, std::string fragmentShader, std::string vertexShader = kWorldVertexShader);
 
     // The camera `view` starts from: the sphere scene's (scene/sphere_scene.h) unless a lab
     // says otherwise.
@@ -42,6 +43,7 @@ protected:
 private:
     ShadingStage stage_;
     std::string fragmentShader_;
+    std::string vertexShader_;
     Program* lit_ = nullptr;
     std::unique_ptr<ShapeMeshes> meshes_;
     ViewCameras cameras_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 #include <string>
 
 #include <glm/gtc/constants.hpp>
@@ -94,6 +95,15 @@ void drawCentredText(const ViewPainter& paint, int faceSize, const std::string& 
 }
 
 }  // namespace
+
+std::vector<Image> makeMipLevelColours(int size) {
+    if (size < 1 || (size & (size - 1)) != 0)
+        throw std::invalid_argument("makeMipLevelColours: size " + std::to_string(size) + " is not a power of two");
+    std::vector<Image> levels;
+    for (int s = size, k = 0; s >= 1; s /= 2, ++k)
+        levels.emplace_back(s, s, kMipLevelColours[size_t(k) % kMipLevelColours.size()]);
+    return levels;
+}
 
 Image makeChecker(int size, int squares, glm::u8vec4 colorA, glm::u8vec4 colorB) {
     requirePositive("checker size", size);

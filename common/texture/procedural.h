@@ -2,6 +2,7 @@
 // Pictures made in code, so labs and tests need no image files. All are CPU Images in the
 // bottom-up convention of image/image.h (pixel (0, 0) is the bottom-left).
 #include <array>
+#include <vector>
 
 #include "image/image.h"
 #include "texture/texture.h"  // CubeMap::kFaces and the cube / lat-long conventions
@@ -12,6 +13,21 @@ namespace sandbox {
 // y, both from 0 at the bottom-left) is colorA when i + j is even, colorB when odd.
 // Pixel (x, y) lies in square (x * squares / size, y * squares / size).
 Image makeChecker(int size, int squares, glm::u8vec4 colorA, glm::u8vec4 colorB);
+
+// The mip levels of a size x size texture (size a power of two), each one solid colour, level
+// k in kMipLevelColours[k % count], for Texture2D::fromMipLevels: where a surface is sampled
+// from level k, it shows that colour (trilinear filtering blends two neighbouring levels).
+constexpr std::array<glm::u8vec4, 8> kMipLevelColours = {{
+    {255, 255, 0, 255},    // 0 yellow: the full size
+    {255, 0, 255, 255},    // 1 magenta
+    {0, 255, 255, 255},    // 2 cyan
+    {255, 0, 0, 255},      // 3 red
+    {0, 255, 0, 255},      // 4 green
+    {0, 0, 255, 255},      // 5 blue
+    {0, 0, 0, 255},        // 6 black
+    {255, 255, 255, 255},  // 7 white
+}};
+std::vector<Image> makeMipLevelColours(int size);
 
 // Layout of the brick height map, in pixels of the output image.
 struct BrickPattern {

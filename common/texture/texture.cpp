@@ -106,6 +106,49 @@ Texture2D Texture2D::fromFile(const std::string& path, const TextureOptions& opt
     return Texture2D(readPng(path), options);  // readPng throws FileError naming the file
 }
 
+Texture2D Texture2D::fromMipLevels(const std::vector<Image>& levels, TextureWrap wrap) {
+    if (levels.empty()) throw Error(ExitCode::Failure, "cannot make a texture from no mip levels");
+    int w = levels[0].width, h = levels[0].height;
+    for (size_t level = 0; level < levels.size(); ++level) {
+        if (levels[level].width != w || levels[level].height != h)
+            throw Error(ExitCode::Failure, "mip level " + std::to_string(level) + " is " +
+                                               std::to_string(levels[level].width) + "x" +
+                                               std::to_string(levels[level].height) + ", it must be " +
+                                               std::to_string(w) + "x" + std::to_string(h));
+        if (w == 1 && h == 1 && level + 1 != levels.size())
+            throw Error(ExitCode::Failure, "mip level " + std::to_string(level) + " is 1x1 but more levels follow");
+        w = std::max(1, w / 2);
+        h = std::max(1, h / 2);
+    }
+    if (levels.back().width != 1 || levels.back().height != 1)
+        throw Error(ExitCode::Failure, "the last mip level must be 1x1");
+    Texture2D texture;
+    texture.width_ = levels[0].width;
+    texture.height_ = levels[0].height;
+    texture.name_ = makeTextureName();
+    glBindTexture(GL_TEXTURE_2D, texture.name_.get());
+    for (size_t level = 0; level < levels.size(); ++level)
+        glTexImage2D(GL_TEXTURE_2D, GLint(level), GL_RGBA8, levels[level].width, levels[level].height, 0, GL_RGBA,
+                     GL_UNSIGNED_BYTE, levels[level].pixels.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(levels.size()) - 1);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, glWrap(wrap));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, glWrap(wrap));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    return texture;
+}
+
+Sampler::Sampler(TextureFilter filter, TextureWrap wrap) {
+    GLuint id = 0;
+    glGenSamplers(1, &id);
+    name_ = SamplerName(id);
+    glSamplerParameteri(id, GL_TEXTURE_MIN_FILTER, glMinFilter(filter));
+    glSamplerParameteri(id, GL_TEXTURE_MAG_FILTER, glMagFilter(filter));
+    glSamplerParameteri(id, GL_TEXTURE_WRAP_S, glWrap(wrap));
+    glSamplerParameteri(id, GL_TEXTURE_WRAP_T, glWrap(wrap));
+}
+
 void Texture2D::bind(int unit) const { bindToUnit(GL_TEXTURE_2D, name_.get(), unit); }
 
 // ---- CubeMap ----

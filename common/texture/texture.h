@@ -30,6 +30,7 @@
 #include <array>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -93,6 +94,11 @@ public:
     explicit Texture2D(const Image& image, const TextureOptions& options = {});
     // Any file stb_image reads; throws FileError naming the file if it is missing or corrupt.
     static Texture2D fromFile(const std::string& path, const TextureOptions& options = {});
+    // Every mip level given, not generated: levels[0] is the full size and each next one half
+    // of it (rounded down, at least 1) down to 1x1; trilinear filtering (e.g. a test texture
+    // whose levels each have their own colour, to show which level is sampled where). Throws
+    // sandbox::Error naming the first level whose size is wrong.
+    static Texture2D fromMipLevels(const std::vector<Image>& levels, TextureWrap wrap = TextureWrap::Repeat);
 
     void bind(int unit) const;  // glActiveTexture(GL_TEXTURE0 + unit) + glBindTexture
     GLuint id() const { return name_.get(); }
@@ -103,6 +109,23 @@ private:
     TextureName name_;
     int width_ = 0;
     int height_ = 0;
+};
+
+// A sampler object: filtering and wrapping that override those of whatever texture is bound
+// on its unit, so one texture can be shown filtered several ways (GL 3.3 core).
+inline void deleteSamplerName(GLuint id) { glDeleteSamplers(1, &id); }
+using SamplerName = UniqueGLName<deleteSamplerName>;
+class Sampler {
+public:
+    Sampler() = default;  // no sampler (id 0): textures use their own parameters
+    // TextureFilter::LinearMipmap needs a texture that has mip levels.
+    explicit Sampler(TextureFilter filter, TextureWrap wrap = TextureWrap::Repeat);
+    void bind(int unit) const { glBindSampler(static_cast<GLuint>(unit), name_.get()); }
+    static void unbind(int unit) { glBindSampler(static_cast<GLuint>(unit), 0); }
+    GLuint id() const { return name_.get(); }
+
+private:
+    SamplerName name_;
 };
 
 // An RGBA8 cube map: six square faces of one size, in the face convention above.

@@ -80,6 +80,17 @@ TEST(Params, TypedValuesAndDefaults) {
     EXPECT_EQ(p.getVec3("kd"), glm::vec3(0.25f));
 }
 
+TEST(Params, TextValuesKeepEveryCharacter) {
+    Params p;
+    p.declare("texture", std::string("earth"), "image file");
+    EXPECT_EQ(p.getString("texture"), "earth");
+    p.set("texture=/tmp/a=b, c.png");
+    EXPECT_EQ(p.getString("texture"), "/tmp/a=b, c.png");
+    p.set("texture=");
+    EXPECT_EQ(p.getString("texture"), "");
+    EXPECT_NE(p.describe().find("texture =   (text) image file"), std::string::npos) << p.describe();
+}
+
 TEST(Params, BadAssignmentsNameTheArgument) {
     Params p;
     p.declare("kd", glm::vec3(0.5f), "diffuse coefficient");

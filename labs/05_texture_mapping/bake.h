@@ -1,0 +1,43 @@
+#pragma once
+// The bake view's CPU half (将着色结果绘制到纹理中): every triangle of a mesh rasterised in
+// TEXTURE space, texel by texel, with barycentric weights. At each texel centre inside a
+// triangle, the world position and normal are interpolated from its corners; the GPU then
+// shades each texel once (bake.frag) and the object wears the result as its texture.
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "geometry/mesh.h"
+
+namespace texture_mapping {
+
+// The student's functions (barycentric.h), or the reference's.
+struct BarycentricFunctions {
+    glm::vec3 (*barycentric)(glm::vec2 p, glm::vec2 a, glm::vec2 b, glm::vec2 c);
+    glm::vec3 (*interpolate)(glm::vec3 weights, glm::vec3 fi, glm::vec3 fj, glm::vec3 fk);
+};
+
+// What lies under each texel of a width x height texture (row 0 at the bottom, v = 0).
+struct TexelSurface {
+    int width = 0, height = 0;
+    std::vector<glm::vec3> positions;  // world space (the mesh's object space, model = identity)
+    std::vector<glm::vec3> normals;    // world space, unit; (0, 0, 0) where uncovered
+    std::vector<std::uint8_t> covered;  // 1: a triangle covers the texel centre (or padding filled it)
+};
+
+// Texel (x, y) is covered by the first triangle whose weights at its centre
+// ((x + 0.5) / width, (y + 0.5) / height), measured in texels, are all >= 0. Weights that are
+// not finite count as outside. The mesh needs uvs and normals.
+TexelSurface rasteriseInTextureSpace(const sandbox::MeshData& mesh, int width, int height,
+                                     const BarycentricFunctions& functions);
+
+// `rounds` times: every uncovered texel with a covered neighbour (4-neighbourhood, in the
+// order left, right, below, above) takes that neighbour's position and normal.
+void padUncovered(TexelSurface& surface, int rounds);
+
+// One point per covered texel, for GpuMesh::drawPoints with shaders/05_texture_mapping/
+// texture_space.vert: its position and normal, and the texel centre as its uv.
+sandbox::MeshData texelPoints(const TexelSurface& surface);
+
+}  // namespace texture_mapping

@@ -1,0 +1,59 @@
+#include "textured_draw.h"
+
+#include "gl/gl.h"
+#include "scene/camera_uniforms.h"
+#include "scene/optional_uniform.h"
+#include "scene/shape_meshes.h"
+
+namespace texture_mapping {
+namespace {
+
+constexpr int kAlbedoUnit = 0;
+// glPolygonOffset for outlines: a line in front of its own triangle by a few depth steps.
+constexpr float kOutlineOffsetFactor = -1.0f;
+constexpr float kOutlineOffsetUnits = -4.0f;
+
+}  // namespace
+
+void letterbox(const sandbox::scene::Panel& panel, float aspect) {
+    int w = panel.width, h = int(float(panel.width) / aspect);
+    if (h > panel.height) h = panel.height, w = int(float(panel.height) * aspect);
+    glViewport(panel.x + (panel.width - w) / 2, panel.y + (panel.height - h) / 2, w, h);
+}
+
+void setAlbedo(const sandbox::Program& program) { sandbox::scene::setIfUsed(program, "uAlbedo", kAlbedoUnit); }
+
+void placeCamera(const sandbox::Program& program, const sandbox::OrbitCamera& camera,
+                 const sandbox::scene::Panel& panel, const glm::mat4& model) {
+    program.use();
+    sandbox::scene::setCamera(program, camera, panel.aspect());
+    sandbox::scene::setModel(program, model);
+}
+
+void drawTextured(const sandbox::Program& program, const sandbox::OrbitCamera& camera,
+                  const sandbox::scene::Panel& panel, const sandbox::GpuMesh& mesh, const glm::mat4& model) {
+    placeCamera(program, camera, panel, model);
+    sandbox::scene::setIfUsed(program, "uBilinearByHand", false);
+    setAlbedo(program);
+    mesh.draw();
+}
+
+void drawOutline(const sandbox::Program& program, const sandbox::GpuMesh& mesh, const glm::vec3& colour) {
+    program.use();
+    program.set("uColour", colour);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glEnable(GL_POLYGON_OFFSET_LINE);
+    glPolygonOffset(kOutlineOffsetFactor, kOutlineOffsetUnits);
+    mesh.draw();
+    glDisable(GL_POLYGON_OFFSET_LINE);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+}
+
+void drawFlat(const sandbox::Program& program, const sandbox::GpuMesh& mesh, bool byHand) {
+    program.use();
+    sandbox::scene::setIfUsed(program, "uBilinearByHand", byHand);
+    setAlbedo(program);
+    mesh.draw();
+}
+
+}  // namespace texture_mapping

@@ -1,0 +1,39 @@
+#pragma once
+// Lab 05's draws: a textured mesh from a camera, a mesh laid out in texture space, and the
+// outline of a triangle over either (GL's line mode).
+#include <glm/glm.hpp>
+
+#include "camera/camera.h"
+#include "geometry/gpu_mesh.h"
+#include "scene/panels.h"
+#include "shader/program.h"
+
+namespace texture_mapping {
+
+// perspective.frag's uUvSource: where the floor's uv comes from.
+enum class UvSource : int { Affine = 0, Yours = 1, Smooth = 2 };
+
+// Sets the viewport to the largest rectangle of width / height = aspect centred in `panel`
+// (a texture shown at its own aspect).
+void letterbox(const sandbox::scene::Panel& panel, float aspect);
+
+// Points uAlbedo at texture unit 0, where the program reads it (a starter may not).
+void setAlbedo(const sandbox::Program& program);
+
+// Uses `program` (made from textured.vert) and sets its camera for `panel` and its model
+// matrix (object -> world).
+void placeCamera(const sandbox::Program& program, const sandbox::OrbitCamera& camera,
+                 const sandbox::scene::Panel& panel, const glm::mat4& model);
+// `mesh` seen by `camera` in `panel` (placeCamera), e.g. with unlit_textured.frag: the
+// texture's colour.
+void drawTextured(const sandbox::Program& program, const sandbox::OrbitCamera& camera,
+                  const sandbox::scene::Panel& panel, const sandbox::GpuMesh& mesh, const glm::mat4& model);
+// The edges of `mesh` in `colour`, drawn as lines over what is there (pulled towards the
+// camera so the surface underneath does not hide them) with a program that ends in unlit.frag,
+// its vertex shader's uniforms already set (placeCamera for textured.vert).
+void drawOutline(const sandbox::Program& program, const sandbox::GpuMesh& mesh, const glm::vec3& colour);
+// `mesh` in texture space over the whole viewport, with a program made from
+// texture_space.vert: unlit_textured.frag, the student's bilinear() when byHand.
+void drawFlat(const sandbox::Program& program, const sandbox::GpuMesh& mesh, bool byHand);
+
+}  // namespace texture_mapping
