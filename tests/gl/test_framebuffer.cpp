@@ -344,3 +344,53 @@ TEST_F(FramebufferTest, CubeMapRejectsFacesOfDifferentSizes) {
         EXPECT_NE(std::string(e.what()).find("-Y"), std::string::npos) << e.what();
     }
 }
+
+TEST_F(FramebufferTest, GivenMipLevelsAreSampledWhereTheyBelong) {
+    constexpr int kSize = 8;  // levels 8, 4, 2, 1
+    const std::vector<Image> levels = makeMipLevelColours(kSize);
+    ASSERT_EQ(levels.size(), 4u);
+    const Texture2D texture = Texture2D::fromMipLevels(levels);
+    texture.bind(0);
+    const SampleProgram program("sampler2D", "textureLod(tex, where.xy, where.z)");
+    Framebuffer pixel(1, 1);
+    for (int level = 0; level < 4; ++level)
+        EXPECT_EQ(program.sample(pixel, {0.3f, 0.6f, float(level)}), kMipLevelColours[size_t(level)]) << level;
+    // Trilinear: half-way between levels 0 and 1 blends their colours.
+    const glm::u8vec4 between = program.sample(pixel, {0.3f, 0.6f, 0.5f});
+    const glm::vec4 expected = (glm::vec4(kMipLevelColours[0]) + glm::vec4(kMipLevelColours[1])) / 2.0f;
+    EXPECT_LE(channelGap(between, glm::u8vec4(glm::round(expected))), 2);
+}
+
+TEST_F(FramebufferTest, MipLevelsOfTheWrongSizeAreRefused) {
+    std::vector<Image> levels = makeMipLevelColours(4);
+    levels[1] = Image(3, 2);
+    try {
+        Texture2D::fromMipLevels(levels);
+        FAIL() << "a 3x2 level 1 of a 4x4 texture was accepted";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("mip level 1 is 3x2, it must be 2x2"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(Texture2D::fromMipLevels({Image(4, 4), Image(2, 2)}), Error);  // stops before 1x1
+    EXPECT_THROW(makeMipLevelColours(6), std::invalid_argument);
+}
+
+TEST_F(FramebufferTest, SamplerOverridesTheTexturesFilter) {
+    // Two texels, black and white: nearest gives one of them, linear their mean between them.
+    Image image(2, 1);
+    image.set(0, 0, kBlack);
+    image.set(1, 0, {255, 255, 255, 255});
+    TextureOptions nearestOptions;
+    nearestOptions.filter = TextureFilter::Nearest;
+    const Texture2D texture(image, nearestOptions);
+    texture.bind(0);
+    const SampleProgram program("sampler2D", "texture(tex, where.xy)");
+    Framebuffer pixel(1, 1);
+    const glm::vec3 middle{0.5f, 0.5f, 0.0f};  // half-way between the two texel centres
+    EXPECT_TRUE(program.sample(pixel, middle).r == 0 || program.sample(pixel, middle).r == 255);
+    const Sampler linear(TextureFilter::Linear, TextureWrap::ClampToEdge);
+    linear.bind(0);
+    EXPECT_LE(std::abs(int(program.sample(pixel, middle).r) - 128), 1);
+    Sampler::unbind(0);
+    const glm::u8vec4 again = program.sample(pixel, middle);
+    EXPECT_TRUE(again.r == 0 || again.r == 255) << "unbinding the sampler did not restore the texture's filter";
+}

@@ -1,10 +1,14 @@
 // GpuMesh uploads (common/geometry/gpu_mesh.h) under a headless context.
+#include <fstream>
 #include <stdexcept>
 #include <utility>
 
 #include "geometry/gpu_mesh.h"
+#include "framebuffer/framebuffer.h"
 #include "geometry/mesh.h"
+#include "shader/program.h"
 #include "gl_fixture.h"
+#include "temp_dir.h"
 
 namespace {
 
@@ -42,6 +46,28 @@ TEST_F(GpuMeshTest, MovesOwnership) {
     EXPECT_EQ(first.indexCount(), 0u);  // NOLINT(bugprone-use-after-move): moved-from is empty
     first = std::move(second);
     EXPECT_EQ(first.indexCount(), count);
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST_F(GpuMeshTest, DrawsEveryVertexAsOnePoint) {
+    // Three points at pixel centres of a 4x1 target, no indices: exactly those pixels are drawn.
+    sandbox::MeshData points;
+    for (int x : {0, 2, 3}) points.positions.emplace_back((x + 0.5f) / 2.0f - 1.0f, 0.0f, 0.0f);
+    const sandbox::GpuMesh mesh(points);
+    EXPECT_EQ(mesh.indexCount(), 0u);
+    const sandbox::Framebuffer target(4, 1);
+    target.bind();
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    const sandbox::testing::TempDir dir;
+    std::ofstream(dir / "points.vert")
+        << "#version 330 core\nlayout(location = 0) in vec3 aPosition;\nvoid main() { gl_Position = vec4(aPosition, 1.0); }\n";
+    std::ofstream(dir / "white.frag") << "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n";
+    const sandbox::Program program = sandbox::Program::fromFiles(dir / "points.vert", dir / "white.frag");
+    program.use();
+    mesh.drawPoints();
+    const sandbox::Image drawn = target.readColor();
+    for (int x = 0; x < 4; ++x) EXPECT_EQ(drawn.at(x, 0).r, x == 1 ? 0 : 255) << "pixel " << x;
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
