@@ -194,15 +194,17 @@ def report(backend, results, differences, runs):
     print(f"PNG max channel difference framework vs bare (default run, 0..255): {shown}")
 
 
-GRADING_LABS = ("1", "2", "3", "4")
+GRADING_LABS = ("1", "2", "3", "4", "5")
 GRADING_GOAL_S = 10.0
+# Each lab graded alone, contained: issue 8's goal for lab 05 (None: no goal stated).
+LAB_GOALS_S = {"1": None, "2": None, "3": None, "4": None, "5": 3.0}
 # Issue 7's goal: grading contained is at most this much slower than the grader before it.
 CONTAINMENT_GOAL_RATIO = 1.5
 
 
-def time_grader(grader, env, runs, scratch):
+def time_grader(grader, env, runs, scratch, labs=GRADING_LABS):
     command = [grader, "--solution", "--out", os.path.join(scratch, "grade")]
-    for lab in GRADING_LABS:
+    for lab in labs:
         command += ["--lab", lab]
     walls = []
     for _ in range(runs):
@@ -216,7 +218,7 @@ def time_grader(grader, env, runs, scratch):
 
 
 def bench_grading(build, runs, env, scratch, baseline):
-    """Grading labs 01-04 with the reference solutions, wall time per back-end and containment
+    """Grading labs 01-05 with the reference solutions, wall time per back-end and containment
     (goal: at most 10 s on this 2-core machine); with --baseline-grader, the same with an older
     grader (the one before containment, say), runs alternating so that drift hits both."""
     grader = os.path.join(build, "bin", "grader")
@@ -247,6 +249,20 @@ def bench_grading(build, runs, env, scratch, baseline):
                     goal += f"; <= {CONTAINMENT_GOAL_RATIO}x the baseline {verdict}"
             print(f"  {backend:7s} {label:20s} {m:6.2f} s [{min(walls[label]):.2f}-{max(walls[label]):.2f}]"
                   f"  x{ratio:.2f} of {reference}{goal}")
+
+
+def bench_each_lab(build, runs, env, scratch):
+    """Each lab graded alone with the solutions, contained (the default), per back-end."""
+    grader = os.path.join(build, "bin", "grader")
+    if not os.access(grader, os.X_OK):
+        return
+    print(f"\n== grading one lab alone, contained, with the solutions: median of {runs} runs ==")
+    for backend in BACKENDS:
+        for lab, goal in LAB_GOALS_S.items():
+            walls = time_grader(grader, dict(env, SANDBOX_GL=backend), runs, scratch, (lab,))
+            m = median(walls)
+            verdict = "" if goal is None else f"   goal <= {goal:.0f} s " + ("met" if m <= goal else "MISSED")
+            print(f"  {backend:7s} lab {lab:2s} {m:6.2f} s [{min(walls):.2f}-{max(walls):.2f}]{verdict}")
 
 
 def main():
@@ -287,6 +303,7 @@ def main():
                 results, differences = bench_backend(backend, programs, args.runs, env, scratch)
                 report(backend, results, differences, args.runs)
             bench_grading(build, args.runs, env, scratch, args.baseline_grader)
+            bench_each_lab(build, args.runs, env, scratch)
     except RunFailed as error:
         print(f"run_bench: {error}", file=sys.stderr)
         return 1
