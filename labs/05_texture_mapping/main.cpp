@@ -91,7 +91,7 @@ protected:
                 const sandbox::OrbitCamera& seen = i == 0 ? camera : world;
                 drawTextured(*unlit_, seen, panel, in.spacesSphere, in.earthModel);
                 placeCamera(*outline_, seen, panel, in.earthModel);
-                drawOutline(*outline_, in.outlinedTriangle, kOutlineColour);
+                drawHighlight(*outline_, in.outlinedTriangle, kOutlineColour);
             });
         } else if (view.name == "textured") {
             forEachPanel(kTexturedLayout, w, h, kClearColour, [&](int i, const Panel& panel) {
@@ -157,7 +157,7 @@ private:
         glDisable(GL_DEPTH_TEST);
         drawFlat(*flatUnlit_, in.textureSquare, false);
         drawOutline(*flatOutline_, in.spacesSphere, kLayoutColour);
-        drawOutline(*flatOutline_, in.outlinedTriangle, kOutlineColour);
+        drawHighlight(*flatOutline_, in.outlinedTriangle, kOutlineColour);
         glEnable(GL_DEPTH_TEST);
     }
     void drawFloor(const sandbox::OrbitCamera& camera, const Panel& panel, UvSource source, bool showUv) const {

@@ -53,16 +53,16 @@ inline constexpr glm::u8vec4 kCheckerDark{60, 70, 110, 255};
 //     default camera), WORLD space (the same sphere from kWorldSpaceEye, another camera) and
 //     TEXTURE space (the whole texture, the mesh's uv layout drawn over it in kLayoutColour).
 //     One triangle of the kSpacesTessellation sphere, the one whose corners' mean uv is
-//     nearest kOutlinedUv, is outlined in kOutlineColour in all three. Unlit: the colour is
+//     nearest kOutlinedUv, is outlined in kOutlineColour in all three (and tinted with it). Unlit: the colour is
 //     textureKd(Earth, uv). The texture-space panel shows the texture at its own aspect
 //     (2 : 1), centred in the panel (so does the bake view's; the magnified squares are square).
 inline constexpr PanelLayout kSpacesLayout{3, 1};
 inline constexpr Tessellation kSpacesTessellation{24, 12};
 // Just north of the equator and east of longitude 0 (west Africa), facing the default camera.
 inline const glm::vec2 kOutlinedUv{0.53f, 0.56f};
-inline const glm::vec3 kWorldSpaceEye{2.6f, 1.8f, 1.9f};
-inline const glm::vec3 kLayoutColour{0.85f, 0.85f, 0.85f};
-inline const glm::vec3 kOutlineColour{1.0f, 0.85f, 0.0f};
+inline const glm::vec3 kWorldSpaceEye{1.6f, 2.2f, 2.4f};
+inline const glm::vec3 kLayoutColour{0.45f, 0.45f, 0.50f};
+inline const glm::vec3 kOutlineColour{1.0f, 0.95f, 0.0f};
 
 // --- textured: Blinn-Phong with kd = textureKd(texture, uv) and ka = kd (the ambient term
 //     shows the object's own colour), left the Earth on a kTexturedTessellation sphere, right

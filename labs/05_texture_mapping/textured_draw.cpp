@@ -12,6 +12,8 @@ constexpr int kAlbedoUnit = 0;
 // glPolygonOffset for outlines: a line in front of its own triangle by a few depth steps.
 constexpr float kOutlineOffsetFactor = -1.0f;
 constexpr float kOutlineOffsetUnits = -4.0f;
+// How much of the highlight colour covers what is under a highlighted triangle.
+constexpr float kHighlightOpacity = 0.45f;
 
 }  // namespace
 
@@ -47,6 +49,20 @@ void drawOutline(const sandbox::Program& program, const sandbox::GpuMesh& mesh, 
     mesh.draw();
     glDisable(GL_POLYGON_OFFSET_LINE);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+}
+
+void drawHighlight(const sandbox::Program& program, const sandbox::GpuMesh& mesh, const glm::vec3& colour) {
+    program.use();
+    program.set("uColour", colour);
+    glEnable(GL_BLEND);
+    glBlendColor(0.0f, 0.0f, 0.0f, kHighlightOpacity);
+    glBlendFunc(GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(kOutlineOffsetFactor, kOutlineOffsetUnits);
+    mesh.draw();
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glDisable(GL_BLEND);
+    drawOutline(program, mesh, colour);
 }
 
 void drawFlat(const sandbox::Program& program, const sandbox::GpuMesh& mesh, bool byHand) {

@@ -32,6 +32,9 @@ void drawTextured(const sandbox::Program& program, const sandbox::OrbitCamera& c
 // camera so the surface underneath does not hide them) with a program that ends in unlit.frag,
 // its vertex shader's uniforms already set (placeCamera for textured.vert).
 void drawOutline(const sandbox::Program& program, const sandbox::GpuMesh& mesh, const glm::vec3& colour);
+// drawOutline, over the mesh filled with `colour` at kHighlightOpacity: a triangle that stands
+// out on any picture.
+void drawHighlight(const sandbox::Program& program, const sandbox::GpuMesh& mesh, const glm::vec3& colour);
 // `mesh` in texture space over the whole viewport, with a program made from
 // texture_space.vert: unlit_textured.frag, the student's bilinear() when byHand.
 void drawFlat(const sandbox::Program& program, const sandbox::GpuMesh& mesh, bool byHand);
