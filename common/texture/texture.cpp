@@ -153,15 +153,24 @@ void Texture2D::bind(int unit) const { bindToUnit(GL_TEXTURE_2D, name_.get(), un
 
 // ---- CubeMap ----
 
-CubeMap::CubeMap(const std::array<Image, kFaces>& faces, TextureFilter filter)
-    : faceSize_(faces[0].width) {
-    for (int i = 0; i < kFaces; ++i) {
+namespace {
+
+// Throws unless the six faces are square and of one size.
+void requireCubeFaces(const std::array<Image, CubeMap::kFaces>& faces) {
+    for (int i = 0; i < CubeMap::kFaces; ++i) {
         const Image& face = faces[i];
-        if (face.empty() || face.width != face.height || face.width != faceSize_)
+        if (face.empty() || face.width != face.height || face.width != faces[0].width)
             throw Error(ExitCode::Failure, std::string("cube map face ") + kFaceNames[i] + " is " +
                                                sizeText(face) + ": faces must be square and the "
                                                "size of face +X (" + sizeText(faces[0]) + ")");
     }
+}
+
+}  // namespace
+
+CubeMap::CubeMap(const std::array<Image, kFaces>& faces, TextureFilter filter)
+    : faceSize_(faces[0].width) {
+    requireCubeFaces(faces);
     name_ = makeTextureName();
     glBindTexture(GL_TEXTURE_CUBE_MAP, name_.get());
     for (int i = 0; i < kFaces; ++i) {
@@ -193,6 +202,28 @@ CubeMap CubeMap::fromEquirectangular(const Image& latLong, int faceSize, Texture
 }
 
 void CubeMap::bind(int unit) const { bindToUnit(GL_TEXTURE_CUBE_MAP, name_.get(), unit); }
+
+// ---- CubeFaceArray ----
+
+CubeFaceArray::CubeFaceArray(const std::array<Image, CubeMap::kFaces>& faces, TextureFilter filter)
+    : faceSize_(faces[0].width) {
+    requireCubeFaces(faces);
+    name_ = makeTextureName();
+    glBindTexture(GL_TEXTURE_2D_ARRAY, name_.get());
+    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA8, faceSize_, faceSize_, CubeMap::kFaces, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, nullptr);
+    for (int i = 0; i < CubeMap::kFaces; ++i) {
+        // The row at t = 0 first, as CubeMap uploads it.
+        const Image rows = flippedVertically(faces[size_t(i)]);
+        glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, i, faceSize_, faceSize_, 1, GL_RGBA, GL_UNSIGNED_BYTE,
+                        rows.pixels.data());
+    }
+    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T})
+        glTexParameteri(GL_TEXTURE_2D_ARRAY, wrap, GL_CLAMP_TO_EDGE);
+    applyFilter(GL_TEXTURE_2D_ARRAY, filter);
+}
+
+void CubeFaceArray::bind(int unit) const { bindToUnit(GL_TEXTURE_2D_ARRAY, name_.get(), unit); }
 
 // ---- CPU conventions ----
 

@@ -155,6 +155,28 @@ private:
     int faceSize_ = 0;
 };
 
+// The six faces of a cube map as the six layers of a 2D array texture (GL_TEXTURE_2D_ARRAY,
+// a sampler2DArray in GLSL): layer i is face i in GL order, texel for texel as CubeMap stores
+// it, so texture(faces, vec3(s, t, i)) reads what the cube map reads at face i's (s, t). A
+// shader that picks the face and (s, t) itself (a cube-map lookup by hand) samples it.
+// Clamped to each layer's edge, no mipmaps unless the filter asks for them.
+class CubeFaceArray {
+public:
+    CubeFaceArray() = default;
+    // Throws sandbox::Error unless all six faces are square and the same size. Leaves the
+    // array bound on the active texture unit.
+    explicit CubeFaceArray(const std::array<Image, CubeMap::kFaces>& faces,
+                           TextureFilter filter = TextureFilter::Linear);
+
+    void bind(int unit) const;
+    GLuint id() const { return name_.get(); }
+    int faceSize() const { return faceSize_; }
+
+private:
+    TextureName name_;
+    int faceSize_ = 0;
+};
+
 // ---- CPU side of the conventions above (no GL needed) ----
 
 // World direction (not normalised) through face coordinates (s, t) in 0..1 of face 0..5.

@@ -75,11 +75,11 @@ public:
         glDeleteProgram(program_);
     }
 
-    // Draws into `target` (1x1 is enough) and returns its pixel.
-    glm::u8vec4 sample(const Framebuffer& target, glm::vec3 where) const {
+    // Draws into `target` (1x1 is enough), `tex` reading texture unit `unit`, and returns its pixel.
+    glm::u8vec4 sample(const Framebuffer& target, glm::vec3 where, int unit = 0) const {
         target.bind();
         glUseProgram(program_);
-        glUniform1i(glGetUniformLocation(program_, "tex"), 0);
+        glUniform1i(glGetUniformLocation(program_, "tex"), unit);
         glUniform3f(glGetUniformLocation(program_, "where"), where.x, where.y, where.z);
         glBindVertexArray(vao_);
         glDrawArrays(GL_TRIANGLES, 0, 3);
@@ -393,4 +393,32 @@ TEST_F(FramebufferTest, SamplerOverridesTheTexturesFilter) {
     Sampler::unbind(0);
     const glm::u8vec4 again = program.sample(pixel, middle);
     EXPECT_TRUE(again.r == 0 || again.r == 255) << "unbinding the sampler did not restore the texture's filter";
+}
+
+TEST_F(FramebufferTest, CubeFaceArrayLayersReadWhatTheCubeMapReads) {
+    // Every texel its own colour, so a wrong face, a flipped row or a swapped s/t shows.
+    constexpr int kSize = 8;
+    std::array<Image, CubeMap::kFaces> faces;
+    for (int f = 0; f < CubeMap::kFaces; ++f) {
+        faces[size_t(f)] = Image(kSize, kSize);
+        for (int y = 0; y < kSize; ++y)
+            for (int x = 0; x < kSize; ++x) faces[size_t(f)].set(x, y, {uint8_t(40 * f), uint8_t(30 * x), uint8_t(30 * y), 255});
+    }
+    const CubeMap cube(faces, TextureFilter::Nearest);
+    const CubeFaceArray layers(faces, TextureFilter::Nearest);
+    EXPECT_EQ(layers.faceSize(), kSize);
+    cube.bind(0);
+    layers.bind(1);
+    const SampleProgram fromCube("samplerCube", "texture(tex, where)");
+    const SampleProgram fromLayer("sampler2DArray", "texture(tex, where)");
+    Framebuffer pixel(1, 1);
+    for (int f = 0; f < CubeMap::kFaces; ++f)
+        for (int y = 0; y < kSize; ++y)
+            for (int x = 0; x < kSize; ++x) {
+                // Texel centres, so nearest filtering picks one texel in both.
+                const float s = (x + 0.5f) / kSize, t = (y + 0.5f) / kSize;
+                const glm::u8vec4 cubeTexel = fromCube.sample(pixel, cubeFaceDirection(f, s, t));
+                const glm::u8vec4 layerTexel = fromLayer.sample(pixel, {s, t, float(f)}, 1);
+                ASSERT_EQ(layerTexel, cubeTexel) << "face " << f << " s " << s << " t " << t;
+            }
 }
