@@ -26,6 +26,7 @@ endfunction()
 # The framework's own tests (a handout, ./sandbox handout, has none of them).
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/unit")
   sandbox_add_test_program(unit_tests unit)
+  target_link_libraries(unit_tests PRIVATE OpenEXR::OpenEXR PkgConfig::STB)  # writes .exr and .hdr files to read
   add_test(NAME unit COMMAND unit_tests)
 
   sandbox_add_test_program(gl_tests gl)

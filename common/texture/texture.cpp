@@ -17,20 +17,6 @@ constexpr float kMaxChannelValue = 255.0f;
 // Face names in GL order, for messages.
 constexpr std::array<const char*, CubeMap::kFaces> kFaceNames = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
 
-// GL's cube-map table (GL 3.3 core spec, table 3.21), read as directions:
-// direction = axis + sc * sDirection + tc * tDirection, with sc, tc in -1..1.
-struct FaceFrame {
-    glm::vec3 axis, sDirection, tDirection;
-};
-constexpr std::array<FaceFrame, CubeMap::kFaces> kFaceFrames = {{
-    {{+1, 0, 0}, {0, 0, -1}, {0, -1, 0}},  // +X: sc = -rz, tc = -ry
-    {{-1, 0, 0}, {0, 0, +1}, {0, -1, 0}},  // -X: sc = +rz, tc = -ry
-    {{0, +1, 0}, {+1, 0, 0}, {0, 0, +1}},  // +Y: sc = +rx, tc = +rz
-    {{0, -1, 0}, {+1, 0, 0}, {0, 0, -1}},  // -Y: sc = +rx, tc = -rz
-    {{0, 0, +1}, {+1, 0, 0}, {0, -1, 0}},  // +Z: sc = +rx, tc = -ry
-    {{0, 0, -1}, {-1, 0, 0}, {0, -1, 0}},  // -Z: sc = -rx, tc = -ry
-}};
-
 GLint glWrap(TextureWrap wrap) {
     switch (wrap) {
         case TextureWrap::Repeat: return GL_REPEAT;
@@ -75,10 +61,6 @@ void bindToUnit(GLenum target, GLuint id, int unit) {
 
 std::string sizeText(const Image& image) {
     return std::to_string(image.width) + "x" + std::to_string(image.height);
-}
-
-std::uint8_t toChannel(float unit) {
-    return static_cast<std::uint8_t>(std::lround(std::clamp(unit, 0.0f, 1.0f) * kMaxChannelValue));
 }
 
 }  // namespace
@@ -197,10 +179,6 @@ CubeMap CubeMap::fromFiles(const std::array<std::string, kFaces>& paths, Texture
     return CubeMap(faces, filter);
 }
 
-CubeMap CubeMap::fromEquirectangular(const Image& latLong, int faceSize, TextureFilter filter) {
-    return CubeMap(equirectangularToCubeFaces(latLong, faceSize), filter);
-}
-
 void CubeMap::bind(int unit) const { bindToUnit(GL_TEXTURE_CUBE_MAP, name_.get(), unit); }
 
 // ---- CubeFaceArray ----
@@ -226,13 +204,6 @@ CubeFaceArray::CubeFaceArray(const std::array<Image, CubeMap::kFaces>& faces, Te
 void CubeFaceArray::bind(int unit) const { bindToUnit(GL_TEXTURE_2D_ARRAY, name_.get(), unit); }
 
 // ---- CPU conventions ----
-
-glm::vec3 cubeFaceDirection(int face, float s, float t) {
-    if (face < 0 || face >= CubeMap::kFaces)
-        throw std::out_of_range("cube face index " + std::to_string(face) + " is not 0..5");
-    const FaceFrame& frame = kFaceFrames[face];
-    return frame.axis + (2.0f * s - 1.0f) * frame.sDirection + (2.0f * t - 1.0f) * frame.tDirection;
-}
 
 glm::vec3 latLongDirection(glm::vec2 uv) {
     const float azimuth = (uv.x - 0.5f) * glm::two_pi<float>();  // 0 at -Z, +pi/2 at +X
@@ -265,26 +236,6 @@ glm::vec4 sampleLatLong(const Image& latLong, glm::vec3 direction) {
     const glm::vec4 bottom = glm::mix(texel(x0, y0), texel(x0 + 1, y0), fx);
     const glm::vec4 top = glm::mix(texel(x0, y0 + 1), texel(x0 + 1, y0 + 1), fx);
     return glm::mix(bottom, top, fy);
-}
-
-std::array<Image, CubeMap::kFaces> equirectangularToCubeFaces(const Image& latLong, int faceSize) {
-    if (latLong.empty() || faceSize <= 0)
-        throw Error(ExitCode::Failure, "equirectangularToCubeFaces needs a non-empty map and a "
-                                       "positive face size (got " + sizeText(latLong) + ", " +
-                                       std::to_string(faceSize) + ")");
-    std::array<Image, CubeMap::kFaces> faces;
-    for (int face = 0; face < CubeMap::kFaces; ++face) {
-        faces[face] = Image(faceSize, faceSize);
-        for (int y = 0; y < faceSize; ++y) {
-            for (int x = 0; x < faceSize; ++x) {
-                const float s = (x + 0.5f) / faceSize;
-                const float t = 1.0f - (y + 0.5f) / faceSize;  // the face's top row is t = 0
-                const glm::vec4 c = sampleLatLong(latLong, cubeFaceDirection(face, s, t));
-                faces[face].set(x, y, {toChannel(c.r), toChannel(c.g), toChannel(c.b), toChannel(c.a)});
-            }
-        }
-    }
-    return faces;
 }
 
 }  // namespace sandbox

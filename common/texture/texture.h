@@ -1,6 +1,6 @@
 #pragma once
-// Textures: 2D images and cube maps on the GPU, plus the CPU conversion of a lat-long
-// (equirectangular) panorama into cube faces.
+// Textures: 2D images and cube maps on the GPU, and the CPU side of the lat-long
+// (equirectangular) convention. (Making cube faces from a lat-long map is lab 06's task.)
 //
 // Conventions
 //   2D textures: Image row 0 (its bottom row) is uploaded first, so texture coordinate
@@ -12,7 +12,7 @@
 //     (top to bottom). In Image coordinates: pixel (x, y) of an NxN face has
 //       s = (x + 0.5) / N,   t = 1 - (y + 0.5) / N,
 //     and looks in the direction  axis + (2s-1) * sDirection + (2t-1) * tDirection
-//     from GL's cube-map table (cubeFaceDirection below):
+//     from GL's cube-map table:
 //       face  axis   sDirection  tDirection
 //       +X    +X     -Z          -Y
 //       -X    -X     +Z          -Y
@@ -142,9 +142,6 @@ public:
     // corrupt, not square or not the size of the first.
     static CubeMap fromFiles(const std::array<std::string, kFaces>& paths,
                              TextureFilter filter = TextureFilter::LinearMipmap);
-    // A lat-long panorama resampled on the CPU (equirectangularToCubeFaces).
-    static CubeMap fromEquirectangular(const Image& latLong, int faceSize,
-                                       TextureFilter filter = TextureFilter::LinearMipmap);
 
     void bind(int unit) const;
     GLuint id() const { return name_.get(); }
@@ -179,15 +176,10 @@ private:
 
 // ---- CPU side of the conventions above (no GL needed) ----
 
-// World direction (not normalised) through face coordinates (s, t) in 0..1 of face 0..5.
-glm::vec3 cubeFaceDirection(int face, float s, float t);
 // Unit direction of lat-long coordinates (u, v) in 0..1, and back.
 glm::vec3 latLongDirection(glm::vec2 uv);
 glm::vec2 directionToLatLong(glm::vec3 direction);
 // Bilinear sample of a lat-long map in a direction (wraps in u, clamps in v).
 glm::vec4 sampleLatLong(const Image& latLong, glm::vec3 direction);
-// Resamples a lat-long panorama into six faceSize x faceSize faces, GL order. Each face
-// pixel takes the bilinear sample in the direction through its centre.
-std::array<Image, CubeMap::kFaces> equirectangularToCubeFaces(const Image& latLong, int faceSize);
 
 }  // namespace sandbox

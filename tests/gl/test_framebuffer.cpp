@@ -307,7 +307,7 @@ TEST_F(FramebufferTest, LabelledCubeMapIsCompleteAndSampledAsDocumented) {
     Framebuffer pixel(1, 1);
     const SampleProgram program("samplerCube", "texture(tex, where)");
     for (int f = 0; f < CubeMap::kFaces; ++f) {
-        const glm::vec3 direction = cubeFaceDirection(f, 0.9f, 0.5f);
+        const glm::vec3 direction = sandbox::testing::glFaceDirection(f, 0.9f, 0.5f);
         const glm::u8vec4 expected = faces[f].at(int(0.9f * n), n / 2);
         EXPECT_LE(channelGap(program.sample(pixel, direction), expected), kRoundingTolerance)
             << "face " << f;
@@ -323,15 +323,6 @@ TEST_F(FramebufferTest, LabelledCubeMapIsCompleteAndSampledAsDocumented) {
         EXPECT_EQ(program.sample(pixel, topLeft), kCubeLabelColour) << "face " << f;
         EXPECT_EQ(program.sample(pixel, topRight), kCubeFaceColours[f]) << "face " << f;
     }
-}
-
-TEST_F(FramebufferTest, CubeMapFromEquirectangularSky) {
-    const CubeMap cube = CubeMap::fromEquirectangular(makeSkyEquirect(256, 128), 32);
-    cube.bind(0);
-    Framebuffer pixel(1, 1);
-    const SampleProgram program("samplerCube", "texture(tex, where)");
-    EXPECT_LE(channelGap(program.sample(pixel, {0.3f, -1.0f, 0.2f}), kSkyGroundColour), kRoundingTolerance);
-    EXPECT_LE(channelGap(program.sample(pixel, {0.0f, 1.0f, 0.0f}), kSkyZenithColour), 3);
 }
 
 TEST_F(FramebufferTest, CubeMapRejectsFacesOfDifferentSizes) {
@@ -417,7 +408,7 @@ TEST_F(FramebufferTest, CubeFaceArrayLayersReadWhatTheCubeMapReads) {
             for (int x = 0; x < kSize; ++x) {
                 // Texel centres, so nearest filtering picks one texel in both.
                 const float s = (x + 0.5f) / kSize, t = (y + 0.5f) / kSize;
-                const glm::u8vec4 cubeTexel = fromCube.sample(pixel, cubeFaceDirection(f, s, t));
+                const glm::u8vec4 cubeTexel = fromCube.sample(pixel, sandbox::testing::glFaceDirection(f, s, t));
                 const glm::u8vec4 layerTexel = fromLayer.sample(pixel, {s, t, float(f)}, 1);
                 ASSERT_EQ(layerTexel, cubeTexel) << "face " << f << " s " << s << " t " << t;
             }

@@ -23,4 +23,22 @@ inline const std::array<CubeFaceView, 6> kCubeFaceViews = {{
     {{0, 0, -1}, {0, 1, 0}},
 }};
 
+// The direction through face coordinates (s, t) in 0..1 of face `face`, from GL's table
+// (GL 3.3 core, table 3.21): direction = axis + sc * sDirection + tc * tDirection.
+inline glm::vec3 glFaceDirection(int face, float s, float t) {
+    struct Frame {
+        glm::vec3 axis, sDirection, tDirection;
+    };
+    static const std::array<Frame, 6> kFrames = {{
+        {{1, 0, 0}, {0, 0, -1}, {0, -1, 0}},
+        {{-1, 0, 0}, {0, 0, 1}, {0, -1, 0}},
+        {{0, 1, 0}, {1, 0, 0}, {0, 0, 1}},
+        {{0, -1, 0}, {1, 0, 0}, {0, 0, -1}},
+        {{0, 0, 1}, {1, 0, 0}, {0, -1, 0}},
+        {{0, 0, -1}, {-1, 0, 0}, {0, -1, 0}},
+    }};
+    const Frame& f = kFrames.at(size_t(face));
+    return f.axis + (2.0f * s - 1.0f) * f.sDirection + (2.0f * t - 1.0f) * f.tDirection;
+}
+
 }  // namespace sandbox::testing

@@ -71,31 +71,11 @@ glm::vec3 latLongToDirection(float u, float v) {
             -std::cos(elevation) * std::cos(azimuth)};
 }
 
-// Direction <-> colour: each component -1..1 stored as 0..255.
-glm::u8vec4 encodeDirection(glm::vec3 d) {
-    const glm::vec3 c = glm::round((d * 0.5f + 0.5f) * 255.0f);
-    return {c.x, c.y, c.z, 255};
-}
-glm::vec3 decodeDirection(glm::u8vec4 c) {
-    return glm::vec3(c) / 255.0f * 2.0f - 1.0f;
-}
-
-// A lat-long map whose every texel holds the encoded direction through its centre.
-Image makeDirectionMap(int w, int h) {
-    Image map(w, h);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-            map.set(x, y, encodeDirection(latLongToDirection((x + 0.5f) / w, (y + 0.5f) / h)));
-    return map;
-}
-
 int channelGap(glm::u8vec4 a, glm::u8vec4 b) {
     int gap = 0;
     for (int c = 0; c < 4; ++c) gap = std::max(gap, std::abs(int(a[c]) - int(b[c])));
     return gap;
 }
-
-const std::array<glm::vec3, 6> kFaceAxes = {{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}};
 
 }  // namespace
 
@@ -231,33 +211,7 @@ TEST(Procedural, SkyHasGroundGradientAndSun) {
     EXPECT_LT(sunDirection.z, 0.0f);
 }
 
-// ---- equirectangular -> cube faces ----
-
-TEST(Equirectangular, FaceCentresLookAlongTheirAxes) {
-    const int n = 33;  // odd, so one pixel sits exactly on the face centre
-    const auto faces = sandbox::equirectangularToCubeFaces(makeDirectionMap(512, 256), n);
-    for (int f = 0; f < 6; ++f) {
-        ASSERT_EQ(faces[f].width, n);
-        const glm::vec3 d = decodeDirection(faces[f].at(n / 2, n / 2));
-        EXPECT_LT(glm::length(d - kFaceAxes[f]), 0.03f)
-            << "face " << f << " centre looks at (" << d.x << ", " << d.y << ", " << d.z << ")";
-    }
-}
-
-TEST(Equirectangular, EveryPixelLooksWhereGLSamplesIt) {
-    const int n = 32;
-    const auto faces = sandbox::equirectangularToCubeFaces(makeDirectionMap(512, 256), n);
-    const int edgeMargin = 2;  // near face edges, rounding may pick the neighbouring face
-    const float tolerance = 1.5f / n;
-    for (int f = 0; f < 6; ++f)
-        for (int y = edgeMargin; y < n - edgeMargin; y += 3)
-            for (int x = edgeMargin; x < n - edgeMargin; x += 3) {
-                const CubeLookup hit = glCubeLookup(decodeDirection(faces[f].at(x, y)));
-                ASSERT_EQ(hit.face, f) << "pixel " << x << ", " << y;
-                EXPECT_NEAR(hit.s, (x + 0.5f) / n, tolerance) << "face " << f << " pixel " << x << ", " << y;
-                EXPECT_NEAR(hit.t, 1.0f - (y + 0.5f) / n, tolerance) << "face " << f << " pixel " << x << ", " << y;
-            }
-}
+// ---- the lat-long convention ----
 
 TEST(Equirectangular, LibraryConventionHelpersAgreeWithTheDocumentation) {
     EXPECT_LT(glm::length(sandbox::latLongDirection({0.5f, 0.5f}) - glm::vec3(0, 0, -1)), 1e-5f);
@@ -266,15 +220,5 @@ TEST(Equirectangular, LibraryConventionHelpersAgreeWithTheDocumentation) {
     EXPECT_LT(glm::length(sandbox::latLongDirection({0.3f, 1.0f}) - glm::vec3(0, 1, 0)), 1e-5f);
     const glm::vec2 uv = sandbox::directionToLatLong(glm::vec3(0.3f, -0.4f, 0.5f));
     EXPECT_LT(glm::length(sandbox::latLongDirection(uv) - glm::normalize(glm::vec3(0.3f, -0.4f, 0.5f))), 1e-5f);
-    for (int f = 0; f < 6; ++f) {
-        const CubeLookup hit = glCubeLookup(sandbox::cubeFaceDirection(f, 0.2f, 0.7f));
-        EXPECT_EQ(hit.face, f);
-        EXPECT_NEAR(hit.s, 0.2f, 1e-5f);
-        EXPECT_NEAR(hit.t, 0.7f, 1e-5f);
-    }
 }
 
-TEST(Equirectangular, RejectsEmptyInput) {
-    EXPECT_THROW(sandbox::equirectangularToCubeFaces(Image(), 8), sandbox::Error);
-    EXPECT_THROW(sandbox::equirectangularToCubeFaces(Image(4, 2), 0), sandbox::Error);
-}
