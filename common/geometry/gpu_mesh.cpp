@@ -104,4 +104,14 @@ void GpuMesh::draw() const {
     glBindVertexArray(0);
 }
 
+ScreenTriangle::ScreenTriangle() { glGenVertexArrays(1, &vertexArray_); }
+
+ScreenTriangle::~ScreenTriangle() { glDeleteVertexArrays(1, &vertexArray_); }
+
+void ScreenTriangle::draw() const {
+    glBindVertexArray(vertexArray_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+}
+
 }  // namespace sandbox

@@ -39,4 +39,19 @@ private:
     size_t vertexCount_ = 0;
 };
 
+// One triangle that covers the whole viewport, its corners made by the vertex shader from
+// gl_VertexID (no vertex data): a skybox, a picture in a panel. Owns the empty vertex array
+// the core profile needs for any draw.
+class ScreenTriangle {
+public:
+    ScreenTriangle();  // needs a current GL context
+    ~ScreenTriangle();
+    ScreenTriangle(const ScreenTriangle&) = delete;
+    ScreenTriangle& operator=(const ScreenTriangle&) = delete;
+    void draw() const;  // three vertices, with whatever program is in use
+
+private:
+    GLuint vertexArray_ = 0;
+};
+
 }  // namespace sandbox

@@ -21,6 +21,12 @@ Panel panelAt(const PanelLayout& layout, int screenWidth, int screenHeight, int 
     return p;
 }
 
+void setFittedViewport(const Panel& panel, float aspect) {
+    int w = panel.width, h = int(float(panel.width) / aspect);
+    if (h > panel.height) h = panel.height, w = int(float(panel.height) * aspect);
+    glViewport(panel.x + (panel.width - w) / 2, panel.y + (panel.height - h) / 2, w, h);
+}
+
 void forEachPanel(const PanelLayout& layout, int screenWidth, int screenHeight, const glm::vec3& clear,
                   const std::function<void(int index, const Panel& panel)>& draw) {
     glEnable(GL_SCISSOR_TEST);

@@ -28,6 +28,10 @@ struct Panel {
 // covers, counted from the bottom, y in [(rows-1-r)*H/rows, (rows-r)*H/rows).
 Panel panelAt(const PanelLayout& layout, int screenWidth, int screenHeight, int index);
 
+// Sets the viewport to the largest rectangle of width / height = aspect centred in `panel`:
+// a picture shown at its own aspect (a texture, a cube cross) inside any panel.
+void setFittedViewport(const Panel& panel, float aspect);
+
 // For each panel in index order: sets the viewport and the scissor to it, clears it (colour
 // `clear` and depth), and calls draw(index, panel). Afterwards the viewport is the whole
 // screen again and the scissor test is off.

@@ -111,7 +111,7 @@ protected:
                 f.texture->bind(kAlbedoUnit);
                 f.sampler->bind(kAlbedoUnit);
                 if (i < kFilteringLayout.columns) {
-                    letterbox(panel, 1.0f);
+                    setFittedViewport(panel, 1.0f);
                     drawFlat(*flatUnlit_, in.textureSquare, f.byHand);
                 }
                 else drawTextured(*unlit_, camera, panel, in.fineFloor, glm::mat4(1.0f));
@@ -124,7 +124,7 @@ protected:
                 glBindTexture(GL_TEXTURE_2D, baked_->colorTexture());
                 in.bilinear.bind(kAlbedoUnit);
                 if (i == 0) {
-                    letterbox(panel, float(kBakeWidth) / float(kBakeHeight));
+                    setFittedViewport(panel, float(kBakeWidth) / float(kBakeHeight));
                     drawFlat(*flatUnlit_, in.textureSquare, false);
                 } else if (i == 1) drawTextured(*unlit_, camera, panel, in.bakeSphereGpu, glm::mat4(1.0f));
                 else drawLitMesh(LitDraw{*live_, meshes(), camera, panel.aspect(), lighting}, in.bakeSphereGpu,
@@ -153,7 +153,7 @@ private:
     }
     // The texture, and over it the sphere's triangles where their uvs put them.
     void drawTextureSpace(const LabInputs& in, const Panel& panel) const {
-        letterbox(panel, float(in.earth.width()) / float(in.earth.height()));
+        setFittedViewport(panel, float(in.earth.width()) / float(in.earth.height()));
         glDisable(GL_DEPTH_TEST);
         drawFlat(*flatUnlit_, in.textureSquare, false);
         drawOutline(*flatOutline_, in.spacesSphere, kLayoutColour);

@@ -17,12 +17,6 @@ constexpr float kHighlightOpacity = 0.45f;
 
 }  // namespace
 
-void letterbox(const sandbox::scene::Panel& panel, float aspect) {
-    int w = panel.width, h = int(float(panel.width) / aspect);
-    if (h > panel.height) h = panel.height, w = int(float(panel.height) * aspect);
-    glViewport(panel.x + (panel.width - w) / 2, panel.y + (panel.height - h) / 2, w, h);
-}
-
 void setAlbedo(const sandbox::Program& program) { sandbox::scene::setIfUsed(program, "uAlbedo", kAlbedoUnit); }
 
 void placeCamera(const sandbox::Program& program, const sandbox::OrbitCamera& camera,

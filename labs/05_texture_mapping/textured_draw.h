@@ -13,10 +13,6 @@ namespace texture_mapping {
 // perspective.frag's uUvSource: where the floor's uv comes from.
 enum class UvSource : int { Affine = 0, Yours = 1, Smooth = 2 };
 
-// Sets the viewport to the largest rectangle of width / height = aspect centred in `panel`
-// (a texture shown at its own aspect).
-void letterbox(const sandbox::scene::Panel& panel, float aspect);
-
 // Points uAlbedo at texture unit 0, where the program reads it (a starter may not).
 void setAlbedo(const sandbox::Program& program);
 

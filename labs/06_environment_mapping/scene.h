@@ -74,7 +74,9 @@ inline constexpr int kTorusMajorSegments = 96, kTorusMinorSegments = 48;
 //     the skybox through the lat-long map too. Mipmapped; at the u = 1 -> 0 seam the
 //     derivatives are taken from u shifted by half a turn, so no one-pixel line appears.
 // --- mirror_probe: left the probe image itself (its own aspect, 1 : 1), right the mirror
-//     objects through it at mirrorBallUv(r) (the student's), over the skybox.
+//     objects through it at mirrorBallUv(r) (the student's), over the skybox through the cube
+//     map (the probe's whole rim is the one direction straight ahead, -Z: behind the mirrors it
+//     would be one smear).
 inline constexpr PanelLayout kProbeLayout{2, 1};
 
 // --- distortion ("容易出现变形, 特别是上面和下面的部分"): the kDistortionPanorama panorama, cells

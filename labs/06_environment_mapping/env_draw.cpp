@@ -1,0 +1,147 @@
+#include "env_draw.h"
+
+#include <utility>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "environments.h"
+#include "gl/gl.h"
+#include "geometry/mesh.h"
+#include "scene.h"
+#include "scene/camera_uniforms.h"
+#include "scene/lighting.h"
+#include "scene/lit_draw.h"
+#include "scene/shape_meshes.h"
+#include "scene/optional_uniform.h"
+#include "scene/sphere_scene.h"
+
+namespace environment_mapping {
+namespace {
+
+using sandbox::scene::setIfUsed;
+
+// Texture units of env_lookup.glsl's samplers.
+constexpr int kFacesUnit = 0, kLatLongUnit = 1, kProbeUnit = 2, kCubeUnit = 3, kImageUnit = 4;
+constexpr float kCrossAspect = 4.0f / 3.0f;
+constexpr int kCrossHairWidth = 1;  // pixels
+
+sandbox::Texture2D latLongTexture(const sandbox::Image& latLong) {
+    sandbox::Texture2D texture(latLong, {sandbox::TextureWrap::Repeat, sandbox::TextureFilter::LinearMipmap});
+    // Around the vertical axis the map repeats; over the poles it does not.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return texture;
+}
+
+}  // namespace
+
+GpuEnvironment::GpuEnvironment(const sandbox::Image& map, FacesFromLatLong faces)
+    : latLong(latLongTexture(map)),
+      probe(makeMirrorBallProbe(map), {sandbox::TextureWrap::ClampToEdge, sandbox::TextureFilter::LinearMipmap}) {
+    const auto cubeFaces = faces(map, kFaceSize);
+    cube = sandbox::CubeMap(cubeFaces);
+    faceLayers = sandbox::CubeFaceArray(cubeFaces);
+}
+
+GpuEnvironment::GpuEnvironment(const std::array<sandbox::Image, sandbox::CubeMap::kFaces>& faces)
+    : cube(faces), faceLayers(faces) {}
+
+EnvDraw::EnvDraw(sandbox::App& app, const sandbox::Program& mirror)
+    : mirror_(mirror),
+      metal_(app.loadProgram(sandbox::scene::kWorldVertexShader, "06_environment_mapping/metal.frag")),
+      sky_(app.loadProgram("06_environment_mapping/sky.vert", "06_environment_mapping/sky.frag")),
+      image_(app.loadProgram("06_environment_mapping/panel.vert", "06_environment_mapping/image.frag")),
+      cross_(app.loadProgram("06_environment_mapping/panel.vert", "06_environment_mapping/cross.frag")),
+      sphere_(sandbox::makeUVSphere(kMirrorSphereRadius, kSphereSegments, kSphereRings)),
+      torus_(sandbox::makeTorus(kTorusMajor, kTorusMinor, kTorusMajorSegments, kTorusMinorSegments)),
+      sphereModel_(glm::translate(glm::mat4(1.0f), kMirrorSphereCentre)),
+      torusModel_(glm::rotate(glm::translate(glm::mat4(1.0f), kTorusCentre), glm::radians(kTorusTiltDegrees),
+                              glm::vec3(1.0f, 0.0f, 0.0f))) {}
+
+void EnvDraw::bindEnvironment(const sandbox::Program& program, const GpuEnvironment& env, Lookup lookup) const {
+    env.faceLayers.bind(kFacesUnit);
+    env.latLong.bind(kLatLongUnit);
+    env.probe.bind(kProbeUnit);
+    env.cube.bind(kCubeUnit);
+    setIfUsed(program, "uEnvFaces", kFacesUnit);
+    setIfUsed(program, "uEnvLatLong", kLatLongUnit);
+    setIfUsed(program, "uEnvProbe", kProbeUnit);
+    setIfUsed(program, "uEnvCube", kCubeUnit);
+    setIfUsed(program, "uEnvLod", kRoughLod);
+    setIfUsed(program, "uLookup", static_cast<int>(lookup));
+}
+
+void EnvDraw::sky(const GpuEnvironment& env, Lookup lookup, const sandbox::OrbitCamera& camera,
+                  const sandbox::scene::Panel& panel) const {
+    sky_.use();
+    const glm::mat4 rotation(glm::mat3(camera.view()));  // the sky is infinitely far: no translation
+    sky_.set("uInverseViewRotationProjection",
+             glm::inverse(sandbox::scene::fittedProjection(camera.lens(), panel.aspect()) * rotation));
+    bindEnvironment(sky_, env, lookup);
+    glDepthFunc(GL_LEQUAL);  // depth 1 passes over the cleared depth 1
+    screen_.draw();
+    glDepthFunc(GL_LESS);
+}
+
+void EnvDraw::drawObjects(const sandbox::Program& program, const GpuEnvironment& env, Lookup lookup,
+                          const sandbox::OrbitCamera& camera, const sandbox::scene::Panel& panel,
+                          const sandbox::scene::Lighting& lighting) const {
+    // A probe is singular straight ahead (its rim): the sky behind comes from the cube map.
+    sky(env, lookup == Lookup::Probe ? Lookup::Cube : lookup, camera, panel);
+    program.use();
+    bindEnvironment(program, env, lookup);
+    sandbox::scene::setCamera(program, camera, panel.aspect());
+    sandbox::scene::setLighting(program, lighting);
+    for (const auto& [mesh, model] : {std::pair{&sphere_, sphereModel_}, std::pair{&torus_, torusModel_}}) {
+        sandbox::scene::setModel(program, model);
+        mesh->draw();
+    }
+}
+
+void EnvDraw::mirrors(const GpuEnvironment& env, Lookup lookup, const sandbox::OrbitCamera& camera,
+                      const sandbox::scene::Panel& panel) const {
+    drawObjects(mirror_, env, lookup, camera, panel, sandbox::scene::kDefaultLighting);
+}
+
+void EnvDraw::metal(const GpuEnvironment& env, Lookup lookup, const sandbox::OrbitCamera& camera,
+                    const sandbox::scene::Panel& panel, const sandbox::scene::Lighting& lighting) const {
+    drawObjects(metal_, env, lookup, camera, panel, lighting);
+}
+
+void EnvDraw::picture(const sandbox::Texture2D& texture, const sandbox::scene::Panel& panel) const {
+    sandbox::scene::setFittedViewport(panel, float(texture.width()) / float(texture.height()));
+    image_.use();
+    texture.bind(kImageUnit);
+    image_.set("uImage", kImageUnit);
+    screen_.draw();
+}
+
+void EnvDraw::cross(const GpuEnvironment& env, const sandbox::scene::Panel& panel) const {
+    sandbox::scene::setFittedViewport(panel, kCrossAspect);
+    cross_.use();
+    env.cube.bind(kCubeUnit);
+    cross_.set("uEnvCube", kCubeUnit);
+    setIfUsed(cross_, "uClearColour", sandbox::scene::kClearColour);
+    screen_.draw();
+}
+
+void EnvDraw::crossHair(const sandbox::scene::Panel& panel) const {
+    const int cx = panel.x + panel.width / 2, cy = panel.y + panel.height / 2;
+    // Drawn by clearing two thin scissor boxes; the clear colour and scissor state are restored.
+    GLfloat clear[4];
+    GLint box[4];
+    glGetFloatv(GL_COLOR_CLEAR_VALUE, clear);
+    glGetIntegerv(GL_SCISSOR_BOX, box);
+    const GLboolean scissored = glIsEnabled(GL_SCISSOR_TEST);
+    glEnable(GL_SCISSOR_TEST);
+    glClearColor(kCrossHairColour.r, kCrossHairColour.g, kCrossHairColour.b, 1.0f);
+    for (const glm::ivec4& bar : {glm::ivec4(cx - kCrossHairHalfLength, cy, 2 * kCrossHairHalfLength + 1, kCrossHairWidth),
+                                  glm::ivec4(cx, cy - kCrossHairHalfLength, kCrossHairWidth, 2 * kCrossHairHalfLength + 1)}) {
+        glScissor(bar.x, bar.y, bar.z, bar.w);
+        glClear(GL_COLOR_BUFFER_BIT);
+    }
+    glClearColor(clear[0], clear[1], clear[2], clear[3]);
+    glScissor(box[0], box[1], box[2], box[3]);
+    if (!scissored) glDisable(GL_SCISSOR_TEST);
+}
+
+}  // namespace environment_mapping
