@@ -33,6 +33,7 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/unit")
   sandbox_add_backend_tests(gl gl_tests 300)
 
   sandbox_add_test_program(cli_tests cli)
+  target_link_libraries(cli_tests PRIVATE OpenEXR::OpenEXR)  # writes .exr panoramas for lab 06
   target_include_directories(cli_tests PRIVATE "${CMAKE_SOURCE_DIR}/labs")
   get_property(lab_targets GLOBAL PROPERTY SANDBOX_LAB_TARGETS)
   add_dependencies(cli_tests ${lab_targets})
