@@ -34,10 +34,10 @@ sandbox::Texture2D latLongTexture(const sandbox::Image& latLong) {
 
 }  // namespace
 
-GpuEnvironment::GpuEnvironment(const sandbox::Image& map, FacesFromLatLong faces)
+GpuEnvironment::GpuEnvironment(const sandbox::Image& map, FacesFromLatLong faces, int faceSize)
     : latLong(latLongTexture(map)),
       probe(makeMirrorBallProbe(map), {sandbox::TextureWrap::ClampToEdge, sandbox::TextureFilter::LinearMipmap}) {
-    const auto cubeFaces = faces(map, kFaceSize);
+    const auto cubeFaces = faces(map, faceSize);
     cube = sandbox::CubeMap(cubeFaces);
     faceLayers = sandbox::CubeFaceArray(cubeFaces);
 }

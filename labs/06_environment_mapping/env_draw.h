@@ -22,8 +22,9 @@ using FacesFromLatLong = std::array<sandbox::Image, sandbox::CubeMap::kFaces> (*
 
 // One environment in every encoding the views read.
 struct GpuEnvironment {
-    // From a lat-long panorama: its cube faces by `faces` (the student's C++ or the reference).
-    GpuEnvironment(const sandbox::Image& latLong, FacesFromLatLong faces);
+    // From a lat-long panorama: its faceSize x faceSize cube faces by `faces` (the student's C++
+    // or the reference).
+    GpuEnvironment(const sandbox::Image& latLong, FacesFromLatLong faces, int faceSize);
     // From six faces: cube map only (no lat-long map, no probe).
     explicit GpuEnvironment(const std::array<sandbox::Image, sandbox::CubeMap::kFaces>& faces);
 

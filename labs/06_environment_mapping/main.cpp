@@ -70,8 +70,8 @@ protected:
         const sandbox::Image panorama =
             env.empty() ? makeOutdoorPanorama() : loadPanorama(env, app.params().getFloat(kExposureParam));
         const FacesFromLatLong faces = facesFunction(app);
-        outdoor_ = std::make_unique<GpuEnvironment>(panorama, faces);
-        cells_ = std::make_unique<GpuEnvironment>(makeEqualAreaCells(), faces);
+        outdoor_ = std::make_unique<GpuEnvironment>(panorama, faces, env.empty() ? kFaceSize : kUserFaceSize);
+        cells_ = std::make_unique<GpuEnvironment>(makeEqualAreaCells(), faces, kFaceSize);
         room_ = std::make_unique<GpuEnvironment>(sandbox::makeLabelledCubeFaces(kRoomFaceSize));
     }
     void draw(const sandbox::App& app, const sandbox::View& view, const sandbox::OrbitCamera& camera,

@@ -38,6 +38,8 @@ inline constexpr glm::u8vec4 kGroundDark{95, 80, 65, 255};
 // The cube map's faces, kFaceSize square (cubeFacesFromLatLong), trilinear with seamless
 // filtering across face edges (GL_TEXTURE_CUBE_MAP_SEAMLESS).
 inline constexpr int kFaceSize = 256;
+// A user's panorama (--set env) is usually a photograph: its faces get more texels.
+inline constexpr int kUserFaceSize = 512;
 // The mirror-ball probe, kProbeSize square: pixel (x, y) (bottom row first) at
 // (s, t) = ((x + 0.5) / size, (y + 0.5) / size) shows, inside the disc |(2s-1, 2t-1)| <= 1,
 // the environment in the direction r = 2 (n . z) n - z, n = (2s-1, 2t-1, sqrt(1 - ...)),
