@@ -51,11 +51,12 @@ inline constexpr glm::u8vec4 kProbeOutside{0, 0, 0, 255};
 inline constexpr float kDisplayGamma = 2.2f;
 
 // ---- the mirror objects of mirror_cube, mirror_latlong, mirror_probe and metal:
-// a sphere (radius 1 at kMirrorSphereCentre) and a torus (kTorusMajor, kTorusMinor around
-// +y, at kTorusCentre, tilted kTorusTiltDegrees about +x), seen from the default camera
-// kMirrorEye. Each pixel shows environment(reflectDirection(n, v)), n the unit normal and v
-// the unit vector from the pixel's surface point to the camera.
-inline const glm::vec3 kMirrorEye{0.0f, 0.6f, 4.2f};
+// a sphere (radius kMirrorSphereRadius at kMirrorSphereCentre) and a torus (kTorusMajor,
+// kTorusMinor around +y, at kTorusCentre, tilted kTorusTiltDegrees about +x), seen from the
+// default camera kMirrorEye, far enough that both fit a square panel (and so, with the fitted
+// projection, every panel). Each pixel shows environment(reflectDirection(n, v)), n the unit
+// normal and v the unit vector from the pixel's surface point to the camera.
+inline const glm::vec3 kMirrorEye{0.0f, 0.8f, 6.0f};
 inline const glm::vec3 kMirrorTarget{0.0f, 0.0f, 0.0f};
 inline const glm::vec3 kMirrorSphereCentre{-1.15f, 0.0f, 0.0f};
 inline constexpr float kMirrorSphereRadius = 0.9f;
