@@ -56,7 +56,7 @@ public:
 
 protected:
     sandbox::OrbitCamera defaultCamera(const std::string& view) const override {
-        if (view == "faces") return {kFacesEye, kFacesLookAt, kLens};
+        if (view == "faces") return {kFacesEye, kFacesLookAt, kFacesLens};
         return {kMirrorEye, kMirrorTarget, kLens};
     }
     void declareLabParams(sandbox::Params& params) override {

@@ -82,7 +82,8 @@ inline constexpr int kTorusMajorSegments = 96, kTorusMinorSegments = 48;
 //     would be one smear).
 inline constexpr PanelLayout kProbeLayout{2, 1};
 
-// --- distortion ("容易出现变形, 特别是上面和下面的部分"): the kDistortionPanorama panorama, cells
+// --- distortion ("容易出现变形, 特别是上面和下面的部分"): the panorama makeEqualAreaCells() makes
+//     (environments.h), cells
 //     of EQUAL SOLID ANGLE: kCellsAround around the vertical axis by kCellBands bands of equal
 //     height in y = sin(latitude) (Archimedes: equal height, equal area on the sphere),
 //     coloured in a checkerboard of kCellLight and kCellDark. Left: its lat-long image (2 : 1):
@@ -109,12 +110,13 @@ inline constexpr std::array<CrossCell, 6> kCrossCells = {{
 // --- faces: the labelled room (makeLabelledCubeFaces(kRoomFaceSize)) seen from its centre,
 //     looking towards kFacesLookAt (a corner region: three faces meet), left through
 //     cubeLookup() (the student's), right through the GPU's samplerCube; a cross-hair
-//     (kCrossHairColour) marks the centre pixel; the lab prints on stdout which face the
-//     centre pixel's direction picks, by the student's rule and by GL's.
+//     (kCrossHairColour) marks the centre pixel, whose face both must agree on. A wide lens
+//     (kFacesLens), so that each face's label shows.
 inline constexpr PanelLayout kFacesLayout{2, 1};
 inline constexpr int kRoomFaceSize = 128;
 inline const glm::vec3 kFacesEye{0.0f, 0.0f, 0.0f};
 inline const glm::vec3 kFacesLookAt{0.7f, 0.45f, -1.0f};
+inline constexpr sandbox::Perspective kFacesLens{110.0f, 0.1f, 100.0f};
 inline const glm::vec3 kCrossHairColour{1.0f, 0.2f, 0.2f};
 inline constexpr int kCrossHairHalfLength = 8;  // pixels
 
