@@ -77,8 +77,9 @@ inline constexpr float kModelFitRadius = 1.2f;
 //     kFloorHalfWidth], z from kFloorNear to kFloorFar) seen at a grazing angle from
 //     kFloorEye, textured with the checkerboard repeated kFloorTiles times along x and z
 //     (uv from (0, 0) at x = -half width, z = kFloorNear to kFloorTiles at the far corner).
-//     Left: uv interpolated on the screen (noperspective, affine): the squares bend along the
-//     triangles' shared diagonal. Right: perspectiveCorrect(perspectiveVarying(...)), the
+//     Left: uv interpolated on the screen (affine, what GLSL's noperspective gives; made from
+//     smooth outputs, perspective.vert says why): the squares bend along the triangles' shared
+//     diagonal. Right: perspectiveCorrect(perspectiveVarying(...)), the
 //     student's perspective-correct interpolation: straight squares. With --set uv_colours=true
 //     each panel shows uv / kFloorTiles as the colour (red u, green v) instead.
 inline constexpr PanelLayout kPerspectiveLayout{2, 1};
