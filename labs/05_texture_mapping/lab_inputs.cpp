@@ -59,7 +59,8 @@ sandbox::Texture2D checkerTexture() {
 sandbox::Texture2D earthTexture() {
     if (!sandbox::fileExists(kEarthTexture))
         throw sandbox::FileError(std::string(kEarthTexture) +
-                                 ": not found; it comes with Debian's xplanet-images (./sandbox install-deps)");
+                                 ": not found; it comes with Debian's xplanet-images "
+                                 "(scripts/install-deps, or: apt-get install xplanet-images)");
     return sandbox::Texture2D::fromFile(kEarthTexture);
 }
 
