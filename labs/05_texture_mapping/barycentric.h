@@ -12,6 +12,8 @@
 // A degenerate triangle, one whose doubled area cross(b - a, c - a) is exactly 0 (two corners
 // in one place, or all three on a line), has no weights: it returns kNoWeights, which lies
 // outside every triangle, so a rasteriser draws nothing for it (as GL does). Never NaN.
+// The weights must be as accurate as float allows, at texel coordinates up to 4096 and in thin
+// triangles too: take differences first (b - p, c - p, b - a, c - a), then cross them.
 inline const glm::vec3 kNoWeights{-1.0f, -1.0f, -1.0f};
 glm::vec3 barycentric(glm::vec2 p, glm::vec2 a, glm::vec2 b, glm::vec2 c);
 
