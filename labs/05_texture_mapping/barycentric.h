@@ -19,7 +19,8 @@ glm::vec3 barycentric(glm::vec2 p, glm::vec2 a, glm::vec2 b, glm::vec2 c);
 
 // An attribute at the point with those weights, from its values at the corners:
 //     f(x) = phi_i f_i + phi_j f_j + phi_k f_k
-// (the lecture's color(x) = sum color(x_i) phi_i), for any vec3: a position, a normal, a colour.
+// (the lecture's color(x) = sum color(x_i) phi_i), for any vec3: a position, a normal, a colour,
+// and for any weights (they need not sum to 1: it is linear in them).
 glm::vec3 interpolate(glm::vec3 weights, glm::vec3 fi, glm::vec3 fj, glm::vec3 fk);
 
 // The reference solution (labs/solutions/05_texture_mapping/barycentric.cpp, compiled under

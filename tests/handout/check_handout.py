@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Proves ./sandbox handout: the repository a student gets holds no line of any reference
 solution or C++ oracle, builds, runs every lab, and its ./sandbox check 1 fails the starter and
-passes a correct submission (so do checks 2 to 4, lab 04 with the student's C++); the
+passes a correct submission (so do checks 2 to 5, labs 04 and 05 with the student's C++); the
 instructor's commands and --solution say clearly that the reference is not there.
 
     check_handout.py --root ROOT --build BUILD
@@ -164,6 +164,13 @@ def main():
                     os.path.join(handout, "labs", "04_shading_frequency"))
         sandbox(handout, "check", "4")
         check_score(handout, "04_shading_frequency", want_full=True)
+        # Lab 05's C++ (barycentric.cpp), with its GLSL correct: the starter fails, the correct file passes.
+        sandbox(handout, "check", "5")
+        check_score(handout, "05_texture_mapping", want_full=False)
+        shutil.copy(os.path.join(args.root, "labs", "solutions", "05_texture_mapping", "barycentric.cpp"),
+                    os.path.join(handout, "labs", "05_texture_mapping"))
+        sandbox(handout, "check", "5")
+        check_score(handout, "05_texture_mapping", want_full=True)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     print(f"{len(failures)} failed" if failures else "handout checks passed")
