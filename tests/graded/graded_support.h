@@ -20,9 +20,10 @@ inline void expectOk(const ::testing::AssertionResult& result, const std::string
 
 // grading::evaluateGlsl with the student's shaders.
 inline std::vector<glm::vec4> runStudent(const std::vector<std::string>& includes, const std::string& body,
-                                         const std::vector<grading::GpuCase>& cases) {
+                                         const std::vector<grading::GpuCase>& cases,
+                                         const std::vector<grading::GpuTexture>& textures = {}) {
     grading::useShaders(grading::Shaders::Student);
-    return grading::evaluateGlsl(includes, body, cases);
+    return grading::evaluateGlsl(includes, body, cases, textures);
 }
 
 // Where a student sees the reference of a view: with --solution in the instructor's tree, in

@@ -180,7 +180,14 @@ private:
         std::vector<GpuCase> cases(inputs.size() / 4);
         for (std::size_t i = 0; i < cases.size(); ++i)
             for (int k = 0; k < 4; ++k) cases[i].in[k] = inputs[i * 4 + k];
-        const auto values = evaluateGlslHere(splitLines(request.at("includes")), request.at("body"), cases);
+        std::vector<GpuTexture> textures;
+        for (const TextureField& t : takeTextures(request)) {
+            GpuTexture texture{t.sampler, sandbox::Image(t.width, t.height),
+                               t.linear ? TexelFilter::Linear : TexelFilter::Nearest};
+            std::copy(t.rgba.begin(), t.rgba.end(), texture.image.pixels.begin());
+            textures.push_back(std::move(texture));
+        }
+        const auto values = evaluateGlslHere(splitLines(request.at("includes")), request.at("body"), cases, textures);
         return {{{"kind", "values"}, {"values", packFloats(values)}}};
     }
     Message render(const Message& request) {
@@ -468,11 +475,17 @@ int runGlWorker(const std::string& tree) {
 }
 
 std::vector<glm::vec4> evaluateInWorker(const std::vector<std::string>& includes, const std::string& body,
-                                        const std::vector<GpuCase>& cases) {
+                                        const std::vector<GpuCase>& cases, const std::vector<GpuTexture>& textures) {
     std::vector<glm::vec4> inputs;
     for (const GpuCase& c : cases) inputs.insert(inputs.end(), c.in.begin(), c.in.end());
-    const Message reply = client().request(
-        {{{"kind", "evaluate"}, {"includes", joinLines(includes)}, {"body", body}, {"cases", packFloats(inputs)}}});
+    Message request{
+        {{"kind", "evaluate"}, {"includes", joinLines(includes)}, {"body", body}, {"cases", packFloats(inputs)}}};
+    std::vector<TextureField> fields;
+    for (const GpuTexture& t : textures)
+        fields.push_back({t.sampler, t.image.width, t.image.height, t.filter == TexelFilter::Linear,
+                          std::string(t.image.pixels.begin(), t.image.pixels.end())});
+    putTextures(request, fields);
+    const Message reply = client().request(request);
     std::vector<glm::vec4> values = unpackFloats(reply.at("values"));
     if (values.size() != cases.size()) throw ProtocolError("the GL worker answered with the wrong number of values");
     return values;

@@ -22,6 +22,7 @@
 namespace grading {
 
 struct GpuCase;
+struct GpuTexture;
 
 // The worker's side: the program grader_gl_worker TREE (worker_main.cpp), which has none of
 // the graded tests. Answers requests on stdin until it closes.
@@ -37,7 +38,7 @@ struct StudentCodeFailed : std::runtime_error {
 // The grader's side. Throws sandbox::ShaderError for a student shader that does not build,
 // StudentCodeFailed as above.
 std::vector<glm::vec4> evaluateInWorker(const std::vector<std::string>& includes, const std::string& body,
-                                        const std::vector<GpuCase>& cases);
+                                        const std::vector<GpuCase>& cases, const std::vector<GpuTexture>& textures);
 sandbox::Image renderInWorker(const std::string& lab, const std::string& view, const sandbox::RenderSettings& settings);
 // Starts the worker before the tests (a GoogleTest environment), so that its start-up is no
 // test's time. Returns true, for a static initialiser.

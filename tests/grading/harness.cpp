@@ -26,6 +26,7 @@
 #include "gl_worker.h"
 #include "shader/program.h"
 #include "shader/source.h"
+#include "worker_protocol.h"
 
 namespace fs = std::filesystem;
 
@@ -69,6 +70,46 @@ GLuint uploadInputs(const std::vector<GpuCase>& cases, int which, int width, int
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     return texture;
+}
+
+// A test texture (harness.h's GpuTexture), bound on the active unit.
+GLuint uploadTestTexture(const GpuTexture& t) {
+    const GLint filter = t.filter == TexelFilter::Linear ? GL_LINEAR : GL_NEAREST;
+    GLuint texture = 0;
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of any width
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, t.image.width, t.image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 t.image.pixels.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);  // level 0 alone is complete
+    return texture;
+}
+
+// The harness shader's own names, which a test texture's would clash with or be hidden by.
+const std::string kHarnessNames[] = {"uIn0", "uIn1", "uIn2", "uIn3", "in0", "in1", "in2", "in3", "p", "result", "main"};
+
+// What the harness can bind: a few non-empty images, each named by a GLSL identifier of its own.
+void checkTextures(const std::vector<GpuTexture>& textures) {
+    if (textures.size() > kMaxTextures)
+        throw std::invalid_argument("evaluateGlsl: more than " + std::to_string(kMaxTextures) + " textures");
+    std::size_t bytes = 0;
+    for (size_t i = 0; i < textures.size(); ++i) {
+        const GpuTexture& t = textures[i];
+        const bool harnessName = std::find(std::begin(kHarnessNames), std::end(kHarnessNames), t.sampler) !=
+                                 std::end(kHarnessNames);
+        if (!isGlslIdentifier(t.sampler) || harnessName)
+            throw std::invalid_argument("evaluateGlsl: '" + t.sampler + "' cannot name a test texture");
+        if (t.image.empty() || t.image.width > kMaxTextureSide || t.image.height > kMaxTextureSide)
+            throw std::invalid_argument("evaluateGlsl: texture " + t.sampler + " is empty or too large");
+        bytes += t.image.pixels.size();
+        for (size_t j = 0; j < i; ++j)
+            if (textures[j].sampler == t.sampler) throw std::invalid_argument("evaluateGlsl: two textures named " + t.sampler);
+    }
+    if (bytes > kMaxFieldBytes) throw std::invalid_argument("evaluateGlsl: more texels than a request carries");
 }
 
 // This process's scratch folder for harness shaders, removed when the process exits.
@@ -208,22 +249,26 @@ void useShaders(Shaders which) {
 }
 
 std::vector<glm::vec4> evaluateGlsl(const std::vector<std::string>& includes, const std::string& body,
-                                    const std::vector<GpuCase>& cases) {
-    if (side() == Shaders::Student && !inGlWorker()) return evaluateInWorker(includes, body, cases);
+                                    const std::vector<GpuCase>& cases, const std::vector<GpuTexture>& textures) {
+    checkTextures(textures);
+    if (side() == Shaders::Student && !inGlWorker()) return evaluateInWorker(includes, body, cases, textures);
     if (!haveReferenceSolutions())
         throw std::runtime_error("this test runs the reference solutions, which are not in the handout");
-    return evaluateGlslHere(includes, body, cases);
+    return evaluateGlslHere(includes, body, cases, textures);
 }
 
 std::vector<glm::vec4> evaluateGlslHere(const std::vector<std::string>& includes, const std::string& body,
-                                        const std::vector<GpuCase>& cases) {
+                                        const std::vector<GpuCase>& cases, const std::vector<GpuTexture>& textures) {
+    checkTextures(textures);
     glContext();
     const int width = kCasesPerRow;
     const int height = int((cases.size() + kCasesPerRow - 1) / kCasesPerRow);
     std::ostringstream frag;
     frag << "#version 330 core\n";
     for (const std::string& inc : includes) frag << "#include \"" << inc << "\"\n";
-    frag << "uniform sampler2D uIn0, uIn1, uIn2, uIn3;\nout vec4 result;\nvoid main() {\n"
+    frag << "uniform sampler2D uIn0, uIn1, uIn2, uIn3;\n";
+    for (const GpuTexture& t : textures) frag << "uniform sampler2D " << t.sampler << ";\n";
+    frag << "out vec4 result;\nvoid main() {\n"
             "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
             "    vec4 in0 = texelFetch(uIn0, p, 0), in1 = texelFetch(uIn1, p, 0);\n"
             "    vec4 in2 = texelFetch(uIn2, p, 0), in3 = texelFetch(uIn3, p, 0);\n"
@@ -239,15 +284,23 @@ std::vector<glm::vec4> evaluateGlslHere(const std::vector<std::string>& includes
     writeText(base + ".frag", frag.str());
     sandbox::Program program = compileHarness(base);
 
-    GLuint textures[kInputs];
-    for (int i = 0; i < kInputs; ++i) textures[i] = uploadInputs(cases, i, width, height);
+    GLuint inputs[kInputs];
+    for (int i = 0; i < kInputs; ++i) inputs[i] = uploadInputs(cases, i, width, height);
     sandbox::Framebuffer target(width, height, sandbox::ColorFormat::RGBA32F, sandbox::DepthAttachment::None);
     target.bind();
     program.use();
     for (int i = 0; i < kInputs; ++i) {
         glActiveTexture(GL_TEXTURE0 + i);
-        glBindTexture(GL_TEXTURE_2D, textures[i]);
+        glBindTexture(GL_TEXTURE_2D, inputs[i]);
         program.setTexture("uIn" + std::to_string(i), i);
+    }
+    std::vector<GLuint> testTextures;
+    for (size_t i = 0; i < textures.size(); ++i) {
+        const int unit = kInputs + int(i);
+        glActiveTexture(GL_TEXTURE0 + unit);
+        testTextures.push_back(uploadTestTexture(textures[i]));
+        glBindSampler(GLuint(unit), 0);  // the texture's own filter and wrap, not a lab's sampler object
+        program.setTexture(textures[i].sampler, unit);
     }
     GLuint vao = 0;
     glGenVertexArrays(1, &vao);
@@ -257,7 +310,8 @@ std::vector<glm::vec4> evaluateGlslHere(const std::vector<std::string>& includes
     glDrawArrays(GL_TRIANGLES, 0, 3);
     const sandbox::ImageF image = target.readColorFloat();
     glDeleteVertexArrays(1, &vao);
-    glDeleteTextures(kInputs, textures);
+    glDeleteTextures(kInputs, inputs);
+    if (!testTextures.empty()) glDeleteTextures(GLsizei(testTextures.size()), testTextures.data());
     glActiveTexture(GL_TEXTURE0);
 
     std::vector<glm::vec4> results(cases.size());

@@ -57,18 +57,31 @@ bool haveReferenceSolutions();
 struct GpuCase {
     std::array<glm::vec4, 4> in{};
 };
+// A test texture the body samples as `uniform sampler2D <sampler>` (the harness declares it):
+// an RGBA8 image of any size (row 0 is v = 0, texture/texture.h), GL_REPEAT in both directions,
+// no mipmaps, so texture() filters with `filter` at every uv and texelFetch reads the texels.
+// At most worker_protocol.h's kMaxTextures, each at most kMaxTextureSide texels a side.
+enum class TexelFilter { Nearest, Linear };
+struct GpuTexture {
+    std::string sampler;  // a GLSL identifier other than uIn0..uIn3, e.g. "uImage"
+    sandbox::Image image;
+    TexelFilter filter = TexelFilter::Nearest;
+};
+
 // Compiles a harness fragment shader that #includes `includes` (root-relative, e.g.
 // "01_diffuse/diffuse.glsl") with the current useShaders() choice and runs `body` once per
 // case; body assigns the vec4 `result`, e.g.
 //   "result = vec4(lambertDiffuse(in0.xyz, in0.w, in1.w, in1.xyz, in2.xyz), 0.0);"
-// Results come back as RGBA32F. Throws sandbox::ShaderError when the student's file does
-// not compile (the message names the student's file and line).
+// and may sample `textures` by their names. Results come back as RGBA32F. Throws
+// sandbox::ShaderError when the student's file does not compile (the message names the
+// student's file and line), std::invalid_argument for a texture the harness cannot bind.
 std::vector<glm::vec4> evaluateGlsl(const std::vector<std::string>& includes, const std::string& body,
-                                    const std::vector<GpuCase>& cases);
+                                    const std::vector<GpuCase>& cases, const std::vector<GpuTexture>& textures = {});
 
 // The same, in this process with the current useShaders() paths (the GL worker's own).
 std::vector<glm::vec4> evaluateGlslHere(const std::vector<std::string>& includes, const std::string& body,
-                                        const std::vector<GpuCase>& cases);
+                                        const std::vector<GpuCase>& cases,
+                                        const std::vector<GpuTexture>& textures = {});
 
 // "01_diffuse/diffuse.glsl" -> 1
 int labOfStudentFile(const std::string& relative);

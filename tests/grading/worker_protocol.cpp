@@ -1,5 +1,6 @@
 #include "worker_protocol.h"
 
+#include <cctype>
 #include <cstring>
 #include <sstream>
 
@@ -8,6 +9,12 @@ namespace {
 constexpr std::size_t kMaxNameBytes = 32;
 constexpr std::size_t kMaxHeaderBytes = 64;
 constexpr const char* kEnd = "end";
+constexpr const char* kTexturesField = "textures";
+constexpr const char* kTexelsField = "texels";
+constexpr const char* kNearestWord = "nearest";
+constexpr const char* kLinearWord = "linear";
+constexpr std::size_t kMaxIdentifierBytes = 64;
+constexpr std::size_t kBytesPerTexel = 4;  // RGBA8
 }  // namespace
 
 const std::string& Message::at(const std::string& name) const {
@@ -87,6 +94,59 @@ int parseCount(const std::string& field, const std::string& name) {
     if (field.empty() || field.size() > 9 || field.find_first_not_of("0123456789") != std::string::npos)
         throw ProtocolError("field '" + name + "' is not a count: " + field.substr(0, 20));
     return std::stoi(field);
+}
+
+bool isGlslIdentifier(const std::string& name) {
+    if (name.empty() || name.size() > kMaxIdentifierBytes || std::isdigit(static_cast<unsigned char>(name[0])))
+        return false;
+    for (const char c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
+    return name.rfind("gl_", 0) != 0;  // GLSL reserves the prefix
+}
+
+void putTextures(Message& message, const std::vector<TextureField>& textures) {
+    if (textures.empty()) return;
+    std::string lines, texels;
+    for (const TextureField& t : textures) {
+        lines += t.sampler + " " + std::to_string(t.width) + " " + std::to_string(t.height) + " " +
+                 (t.linear ? kLinearWord : kNearestWord) + "\n";
+        texels += t.rgba;
+    }
+    message.fields[kTexturesField] = lines;
+    message.fields[kTexelsField] = texels;
+}
+
+std::vector<TextureField> takeTextures(const Message& message) {
+    if (!message.has(kTexturesField) && !message.has(kTexelsField)) return {};
+    const std::vector<std::string> lines = splitLines(message.at(kTexturesField));
+    const std::string& texels = message.at(kTexelsField);
+    if (lines.size() > kMaxTextures) throw ProtocolError("more than " + std::to_string(kMaxTextures) + " textures");
+    std::vector<TextureField> textures;
+    std::size_t used = 0;
+    for (const std::string& line : lines) {
+        std::istringstream in(line);
+        TextureField t;
+        std::string width, height, filter, extra;
+        if (!(in >> t.sampler >> width >> height >> filter) || (in >> extra))
+            throw ProtocolError("a malformed texture line: " + line.substr(0, 40));
+        if (!isGlslIdentifier(t.sampler)) throw ProtocolError("a texture's sampler is not a GLSL name: " + t.sampler.substr(0, 40));
+        t.width = parseCount(width, "width");
+        t.height = parseCount(height, "height");
+        if (t.width < 1 || t.height < 1 || t.width > kMaxTextureSide || t.height > kMaxTextureSide)
+            throw ProtocolError("texture " + t.sampler + ": a size out of 1.." + std::to_string(kMaxTextureSide));
+        if (filter != kNearestWord && filter != kLinearWord)
+            throw ProtocolError("texture " + t.sampler + ": an unknown filter '" + filter.substr(0, 20) + "'");
+        t.linear = filter == kLinearWord;
+        const std::size_t bytes = std::size_t(t.width) * std::size_t(t.height) * kBytesPerTexel;
+        if (texels.size() - used < bytes) throw ProtocolError("texture " + t.sampler + ": fewer texels than its size");
+        t.rgba = texels.substr(used, bytes);
+        used += bytes;
+        for (const TextureField& earlier : textures)
+            if (earlier.sampler == t.sampler) throw ProtocolError("two textures named " + t.sampler);
+        textures.push_back(std::move(t));
+    }
+    if (used != texels.size()) throw ProtocolError("more texels than the textures' sizes");
+    return textures;
 }
 
 }  // namespace grading

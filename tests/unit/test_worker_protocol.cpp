@@ -45,3 +45,60 @@ TEST(WorkerProtocol, CountsAndFloats) {
     EXPECT_THROW(unpackFloats(std::string(5, '\0')), ProtocolError);
     EXPECT_EQ(splitLines("a\n\nb\n"), (std::vector<std::string>{"a", "b"}));
 }
+
+// A test texture of a GLSL body (harness.h's GpuTexture) crosses to the worker whole, odd sizes
+// included, and a request whose textures do not add up is refused, not read past its end.
+namespace {
+constexpr std::size_t kRgba = 4;  // bytes per RGBA8 texel
+TextureField texture(const std::string& sampler, int width, int height, bool linear) {
+    std::string rgba(std::size_t(width) * std::size_t(height) * kRgba, '\0');
+    for (std::size_t i = 0; i < rgba.size(); ++i) rgba[i] = char(i * 7 + width);  // not all alike
+    return {sampler, width, height, linear, rgba};
+}
+Message through(const Message& m) {
+    const std::string bytes = encode(m);
+    MessageReader reader;
+    reader.feed(bytes.data(), bytes.size());
+    return reader.next().value();
+}
+}  // namespace
+
+TEST(WorkerProtocol, TexturesRoundTrip) {
+    const std::vector<TextureField> sent = {texture("uImage", 5, 3, false), texture("uOther_2", 7, 9, true),
+                                            texture("u1", 1, 1, true)};
+    Message m{{{"kind", "evaluate"}}};
+    putTextures(m, sent);
+    const std::vector<TextureField> got = takeTextures(through(m));
+    ASSERT_EQ(got.size(), sent.size());
+    for (std::size_t i = 0; i < sent.size(); ++i) EXPECT_TRUE(got[i] == sent[i]) << sent[i].sampler;
+    EXPECT_TRUE(takeTextures(through(Message{{{"kind", "evaluate"}}})).empty());  // none: an older request
+}
+
+TEST(WorkerProtocol, MalformedTexturesAreAnError) {
+    const auto withTextures = [](const std::string& lines, std::size_t texels) {
+        return Message{{{"textures", lines}, {"texels", std::string(texels, 'x')}}};
+    };
+    const std::size_t five_by_three = 5 * 3 * kRgba;
+    EXPECT_EQ(takeTextures(withTextures("uImage 5 3 nearest\n", five_by_three)).size(), 1u);  // the well-formed one
+    for (const Message& bad : {
+             withTextures("uImage 5 3 nearest\n", five_by_three - 1),      // too few texels
+             withTextures("uImage 5 3 nearest\n", five_by_three + 1),      // too many
+             withTextures("uImage 5 3 mipmap\n", five_by_three),           // a filter the harness has not
+             withTextures("uImage 0 3 nearest\n", 0),                      // no texels
+             withTextures("uImage -5 3 nearest\n", five_by_three),         // a negative size
+             withTextures("uImage 5000 1 nearest\n", 5000 * kRgba),        // larger than kMaxTextureSide
+             withTextures("2image 5 3 nearest\n", five_by_three),          // not a GLSL name
+             withTextures("gl_Image 5 3 nearest\n", five_by_three),        // GLSL's own
+             withTextures("u;x 5 3 nearest\n", five_by_three),             // code in a name
+             withTextures("uImage 5 3\n", five_by_three),                  // a field short
+             withTextures("uImage 5 3 nearest x\n", five_by_three),        // one too many
+             withTextures("uImage 5 3 nearest\nuImage 5 3 nearest\n", 2 * five_by_three),  // one name twice
+             Message{{{"textures", "uImage 5 3 nearest\n"}}},               // no texels field
+         })
+        EXPECT_THROW(takeTextures(bad), ProtocolError) << (bad.has("textures") ? bad.at("textures") : "");
+    std::string many;
+    for (std::size_t i = 0; i <= kMaxTextures; ++i) many += "u" + std::to_string(i) + " 1 1 linear\n";
+    EXPECT_THROW(takeTextures(withTextures(many, (kMaxTextures + 1) * kRgba)), ProtocolError);
+    EXPECT_TRUE(isGlslIdentifier("uImage"));
+    EXPECT_FALSE(isGlslIdentifier(""));
+}
