@@ -1,0 +1,97 @@
+#pragma once
+// Lab 05's views as its public and hidden graded tests render them (their sizes and --set
+// values), and the perspective view's floor ray-cast: the world point, so the uv, that the
+// ray through a pixel's centre meets (scene.h's camera, panels and floorUv).
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "05_texture_mapping/scene.h"
+#include "app/app.h"
+#include "harness.h"
+#include "image/image.h"
+#include "public/lab05_inputs.h"
+#include "scene/camera_uniforms.h"
+
+namespace lab05 {
+
+inline constexpr int kPanelSize = 96;  // a square panel of the whole-view comparisons
+inline sandbox::RenderSettings squarePanels(const sandbox::scene::PanelLayout& layout, int size = kPanelSize) {
+    return {layout.columns * size, layout.rows * size};
+}
+
+// The perspective view with uv as the colour. Portrait panels, so that the floor's near edge is
+// in the picture: llvmpipe (both back-ends) interpolates `noperspective` outputs wrongly in
+// a triangle it clips at the bottom edge (square panels show it: the near triangle black).
+inline constexpr int kFloorPanelWidth = 160, kFloorPanelHeight = 240;
+inline const sandbox::RenderSettings kUvColourView{tm::kPerspectiveLayout.columns * kFloorPanelWidth,
+                                                   kFloorPanelHeight, {"uv_colours=true"}};
+inline constexpr int kAffinePanel = 0, kYourPanel = 1;
+
+inline sandbox::Image studentView(const std::string& view, const sandbox::RenderSettings& settings) {
+    return grading::renderView(kLab, view, grading::Shaders::Student, settings);
+}
+
+// A pixel of a panel (row 0 at the bottom) whose centre's ray meets the floor at `point`.
+struct FloorPixel {
+    int x, y;
+    glm::vec3 point;  // world space, y = 0
+};
+
+// The floor as one panel of the perspective view shows it: the ray through each pixel centre.
+class FloorView {
+public:
+    explicit FloorView(const sandbox::scene::Panel& panel)
+        : panel_(panel),
+          toWorld_(glm::inverse(sandbox::scene::fittedProjection(sandbox::scene::kLens, panel.aspect()) *
+                                sandbox::OrbitCamera(tm::kFloorEye, tm::kFloorTarget, sandbox::scene::kLens).view())) {}
+
+    // Where the ray through the centre of panel pixel (x, y) meets the floor, if it does.
+    std::optional<glm::vec3> at(int x, int y) const {
+        const glm::vec2 ndc{2.0f * (float(x) + 0.5f) / float(panel_.width) - 1.0f,
+                            2.0f * (float(y) + 0.5f) / float(panel_.height) - 1.0f};
+        const glm::vec4 nearPoint = toWorld_ * glm::vec4(ndc, -1.0f, 1.0f);
+        const glm::vec4 farPoint = toWorld_ * glm::vec4(ndc, 1.0f, 1.0f);
+        const glm::vec3 from = glm::vec3(nearPoint) / nearPoint.w, to = glm::vec3(farPoint) / farPoint.w;
+        if (from.y * to.y > 0.0f) return std::nullopt;  // the ray does not cross y = 0
+        const glm::vec3 p = from + (to - from) * (from.y / (from.y - to.y));
+        const bool onFloor = std::abs(p.x) < tm::kFloorHalfWidth && p.z < tm::kFloorNear && p.z > tm::kFloorFar;
+        if (!onFloor) return std::nullopt;
+        return p;
+    }
+
+    // Every `step`-th pixel whose whole 3x3 neighbourhood shows the floor (an edge may be a pixel over).
+    std::vector<FloorPixel> interior(int step) const {
+        std::vector<FloorPixel> inside;
+        for (int y = 1; y + 1 < panel_.height; y += step)
+            for (int x = 1; x + 1 < panel_.width; x += step) {
+                bool all = true;
+                for (int dy = -1; dy <= 1 && all; ++dy)
+                    for (int dx = -1; dx <= 1 && all; ++dx) all = at(x + dx, y + dy).has_value();
+                if (all) inside.push_back({x, y, *at(x, y)});
+            }
+        return inside;
+    }
+
+private:
+    sandbox::scene::Panel panel_;
+    glm::mat4 toWorld_;
+};
+
+// The colour the uv_colours view gives the floor point p: uv / kFloorTiles (red u, green v, blue 0).
+inline glm::ivec3 uvColourLevels(const glm::vec3& p) {
+    const glm::vec2 c = glm::clamp(tm::floorUv(p) / tm::kFloorTiles, 0.0f, 1.0f);
+    return glm::ivec3(glm::round(glm::vec3(c, 0.0f) * float(kMaxLevel)));
+}
+
+// What the perspective view test saw, for the hidden diagnosis: the student's panel's pixels
+// at the probes, and the affine panel's.
+struct FloorSeen {
+    std::vector<FloorPixel> wrong;
+    std::vector<glm::ivec3> yours, affine;  // at each of `wrong`
+};
+
+}  // namespace lab05
