@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -42,8 +43,8 @@ using graded::expectOk;
 enum class Wrap {
     Repeat,           // GL_REPEAT: i mod size, into 0..size-1
     Clamp,            // clamp(i, 0, size - 1): GL_CLAMP_TO_EDGE's, not the texture's
-    TruncatedModulo,  // i % size as C and llvmpipe's GLSL compute it: negative for negative i,
-                      // and texelFetch outside the texture reads (0, 0, 0, 0) on llvmpipe
+    IntegerModulo,    // GLSL's i % size, undefined for a negative i: llvmpipe takes i as unsigned,
+                      // (2^32 + i) % size, a texel of the texture but the wrong one
 };
 glm::vec4 fetch(const sandbox::Image& image, glm::ivec2 texel, Wrap wrap) {
     const glm::ivec2 size(image.width, image.height);
@@ -51,7 +52,7 @@ glm::vec4 fetch(const sandbox::Image& image, glm::ivec2 texel, Wrap wrap) {
         int& i = texel[a];
         if (wrap == Wrap::Repeat) i = ((i % size[a]) + size[a]) % size[a];
         else if (wrap == Wrap::Clamp) i = std::clamp(i, 0, size[a] - 1);
-        else i %= size[a];
+        else i = int(std::uint32_t(i) % std::uint32_t(size[a]));
     }
     if (!image.contains(texel.x, texel.y)) return glm::vec4(0.0f);
     return glm::vec4(image.at(texel.x, texel.y)) / float(kMaxLevel);
@@ -60,14 +61,14 @@ glm::vec4 fetch(const sandbox::Image& image, glm::ivec2 texel, Wrap wrap) {
 // GL_LINEAR, and the ways it is usually got wrong.
 struct Filter {
     float halfTexel = 0.5f;  // st = uv * size - halfTexel: measured from the texel centres
-    bool swapped = false;    // the weights 1 - f on the far texels
+    glm::bvec2 swapped{false};  // per axis: the weight 1 - f on the far texel
     Wrap wrap = Wrap::Repeat;
 };
 glm::vec4 bilinearOf(const sandbox::Image& image, glm::vec2 uv, const Filter& filter = {}) {
     const glm::vec2 st = uv * glm::vec2(image.width, image.height) - filter.halfTexel;
     const glm::vec2 i0 = glm::floor(st);
     glm::vec2 f = st - i0;
-    if (filter.swapped) f = 1.0f - f;
+    f = glm::mix(f, 1.0f - f, glm::vec2(filter.swapped));
     const glm::ivec2 a(i0), b = a + 1;
     const auto t = [&](int x, int y) { return fetch(image, {x, y}, filter.wrap); };
     return glm::mix(glm::mix(t(a.x, a.y), t(b.x, a.y), f.x), glm::mix(t(a.x, b.y), t(b.x, b.y), f.x), f.y);
@@ -130,21 +131,28 @@ const std::vector<TextureSuspect> kTextureKdSuspects = {
      nearestOf},
     {kVFlipped, [](const sandbox::Image& image, glm::vec2 uv) { return bilinearOf(image, flippedV(uv)); }},
 };
+// (in x, in y or both: one mistake)
+const std::string kSwapped =
+    "the weights swapped: f belongs to the far texel (i0 + 1), 1 - f to the near one: mix(t00, t10, f.x) = "
+    "t00 (1 - f.x) + t10 f.x, and the same in y.";
 const std::vector<TextureSuspect> kBilinearSuspects = {
     {"the nearest texel (GL_NEAREST, the starter's): bilinear() blends the FOUR texels around uv.", nearestOf},
     {"no half-texel offset: st = uv * size, not uv * size - 0.5. The texels' CENTRES are at i + 0.5, so the image "
      "shifts by half a texel (at a texel's centre you blend it half with its neighbour).",
-     [](const sandbox::Image& image, glm::vec2 uv) { return bilinearOf(image, uv, {0.0f, false, Wrap::Repeat}); }},
-    {"the weights swapped: f belongs to the far texel (i0 + 1), 1 - f to the near one: mix(t00, t10, f.x) = "
-     "t00 (1 - f.x) + t10 f.x.",
-     [](const sandbox::Image& image, glm::vec2 uv) { return bilinearOf(image, uv, {0.5f, true, Wrap::Repeat}); }},
+     [](const sandbox::Image& image, glm::vec2 uv) { return bilinearOf(image, uv, {0.0f, {false, false}, Wrap::Repeat}); }},
+    {kSwapped,
+     [](const sandbox::Image& image, glm::vec2 uv) { return bilinearOf(image, uv, {0.5f, {true, true}, Wrap::Repeat}); }},
+    {kSwapped,
+     [](const sandbox::Image& image, glm::vec2 uv) { return bilinearOf(image, uv, {0.5f, {true, false}, Wrap::Repeat}); }},
+    {kSwapped,
+     [](const sandbox::Image& image, glm::vec2 uv) { return bilinearOf(image, uv, {0.5f, {false, true}, Wrap::Repeat}); }},
     {"the indices clamped to the edge instead of wrapped: GL_REPEAT takes i mod size, so texel -1 is the last one "
      "and uv outside [0, 1] repeats the texture.",
-     [](const sandbox::Image& image, glm::vec2 uv) { return bilinearOf(image, uv, {0.5f, false, Wrap::Clamp}); }},
-    {"% on negative indices: in GLSL i % n is undefined for negative i (here negative: outside the texture, read "
-     "as 0). Use the float mod(), positive for negative numbers: ivec2(mod(i, size)).",
+     [](const sandbox::Image& image, glm::vec2 uv) { return bilinearOf(image, uv, {0.5f, {false, false}, Wrap::Clamp}); }},
+    {"% on negative indices: in GLSL i % n is undefined for a negative i (this GPU reads another texel). Use the "
+     "float mod(), positive for negative numbers: ivec2(mod(i, size)).",
      [](const sandbox::Image& image, glm::vec2 uv) {
-         return bilinearOf(image, uv, {0.5f, false, Wrap::TruncatedModulo});
+         return bilinearOf(image, uv, {0.5f, {false, false}, Wrap::IntegerModulo});
      }},
     {kVFlipped, [](const sandbox::Image& image, glm::vec2 uv) { return bilinearOf(image, flippedV(uv)); }},
 };
