@@ -2,7 +2,7 @@
 // textureKd and bilinear against a C++ oracle of the GL spec's GL_LINEAR (GL 3.3 core, 3.8.11:
 // i0 = floor(u W - 0.5), alpha = frac(u W - 0.5), GL_REPEAT: i mod W), perspectiveVarying and
 // perspectiveCorrect against their formulas, and the bake view's baked texels against
-// ka Ia + kd I / r^2 max(0, n·l) at the sphere point under each texel (ks = 0). This file also
+// Blinn-Phong at the sphere point under each texel, seen from the default camera. This file also
 // names the likely mistake behind a failure of the public tests (public/lab05_texture_mapping.cpp,
 // 38 points; their diagnoses, grading/diagnosis.h).
 #include <algorithm>
@@ -419,14 +419,14 @@ GRADED_TEST(Lab05, PerspectiveCorrectMatchesFormula, 3) {
 
 // ---------------------------------------------------------------- baking
 
-GRADED_TEST(Lab05, BakedDiffuseMatchesFormula, 5) {
-    // ks = 0: the baked texture holds ambient + diffuse, which do not depend on the view.
+GRADED_TEST(Lab05, BakedTexelsAreBlinnPhong, 5) {
+    // The bake view as ImageBake renders it: Blinn-Phong seen from the default camera, baked.
     constexpr int kProbeStep = 5;            // texels between probes, each way
     constexpr float kEdgeTexels = 0.75f;     // probes this far inside their triangle at least
     constexpr glm::vec2 kProbeUvMin{0.02f, 0.1f}, kProbeUvMax{0.98f, 0.9f};  // away from the seam and poles
     constexpr int kBakeLevels = 1;           // the 8-bit baked texture, shown texel for texel
     constexpr size_t kLeastProbes = 2000;
-    const sandbox::RenderSettings settings{tm::kBakeLayout.columns * tm::kBakeWidth, tm::kBakeHeight, {"ks=0"}};
+    const sandbox::RenderSettings& settings = kBakeView;
     const sandbox::Image image = studentView("bake", settings);
     const sandbox::scene::Panel panel = sandbox::scene::panelAt(tm::kBakeLayout, image.width, image.height, 0);
     ASSERT_EQ(glm::ivec2(panel.width, panel.height), glm::ivec2(tm::kBakeWidth, tm::kBakeHeight))
@@ -434,7 +434,7 @@ GRADED_TEST(Lab05, BakedDiffuseMatchesFormula, 5) {
     const sandbox::MeshData sphere =
         sandbox::makeUVSphere(sandbox::scene::kSphere.radius, tm::kBakeTessellation.segments, tm::kBakeTessellation.rings);
     const sandbox::scene::Lighting& l = sandbox::scene::kDefaultLighting;
-    const oracle::Material material{l.material.ka, l.material.kd, glm::vec3(0.0f), l.material.p};
+    const oracle::Material material{l.material.ka, l.material.kd, l.material.ks, l.material.p};
     size_t probes = 0, wrong = 0;
     std::string example;
     int worst = kBakeLevels;
@@ -461,9 +461,9 @@ GRADED_TEST(Lab05, BakedDiffuseMatchesFormula, 5) {
         }
     ASSERT_GE(probes, kLeastProbes) << "grader: too few texels of the baked texture to probe";
     if (wrong)
-        ADD_FAILURE() << "将着色结果绘制到纹理中 Baking: with --set ks=0 each texel of the baked texture (the bake view's "
-                         "left panel, your textureKd of it) must hold ka Ia + kd (I / r^2) max(0, n·l) at the sphere "
-                         "point under it. "
+        ADD_FAILURE() << "将着色结果绘制到纹理中 Baking: each texel of the baked texture (the bake view's left panel, your "
+                         "textureKd of it) must hold the Blinn-Phong colour of the sphere point under it, seen from the "
+                         "default camera. "
                       << wrong << " of " << probes << " probe texels differ by more than " << kBakeLevels
                       << "/255; the most at " << example
                       << ". The texture is shown at its own size, one pixel per texel: textureKd must read it at uv "

@@ -229,9 +229,10 @@ GRADED_TEST(Lab05, ImageTextured, 2) {
                                        "checkered vase");
 }
 GRADED_TEST(Lab05, ImagePerspective, 2) {
-    graded::expectViewMatchesReference(kLab, "perspective", {kUvColourView.width, kUvColourView.height},
-                                       "the checkered floor: uv interpolated on the screen (left, bent along the "
-                                       "diagonal) and your perspective-correct uv (right, straight squares)");
+    // With uv as the colour, the render PerspectiveViewIsPerspectiveCorrect probes (rendered once).
+    graded::expectViewMatchesReference(kLab, "perspective", kUvColourView,
+                                       "the floor's uv as a colour (--set uv_colours=true): interpolated on the screen "
+                                       "(left, bent along the diagonal) and your perspective-correct uv (right)");
 }
 GRADED_TEST(Lab05, ImageFiltering, 2) {
     graded::expectViewMatchesReference(kLab, "filtering", squarePanels(tm::kFilteringLayout),
@@ -239,7 +240,7 @@ GRADED_TEST(Lab05, ImageFiltering, 2) {
                                        "minified floor without and with mipmaps, and which mip level is sampled");
 }
 GRADED_TEST(Lab05, ImageBake, 2) {
-    graded::expectViewMatchesReference(kLab, "bake", squarePanels(tm::kBakeLayout),
+    graded::expectViewMatchesReference(kLab, "bake", kBakeView,
                                        "the shading baked into a texture (shown by your textureKd), the sphere wearing "
                                        "it, and the live shading");
 }

@@ -30,6 +30,8 @@ inline constexpr int kFloorPanelWidth = 160, kFloorPanelHeight = 240;
 inline const sandbox::RenderSettings kUvColourView{tm::kPerspectiveLayout.columns * kFloorPanelWidth,
                                                    kFloorPanelHeight, {"uv_colours=true"}};
 inline constexpr int kAffinePanel = 0, kYourPanel = 1;
+// The bake view with its baked texture's panel one pixel per texel.
+inline const sandbox::RenderSettings kBakeView{tm::kBakeLayout.columns * tm::kBakeWidth, tm::kBakeHeight};
 
 inline sandbox::Image studentView(const std::string& view, const sandbox::RenderSettings& settings) {
     return grading::renderView(kLab, view, grading::Shaders::Student, settings);
