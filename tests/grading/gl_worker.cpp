@@ -197,11 +197,14 @@ private:
         settings.frames = parseCount(request.at("frames"), "frames");
         settings.sets = splitLines(request.at("sets"));
         std::unique_ptr<sandbox::Lab> lab = sandbox::makeLab(request.at("lab"));
-        const sandbox::Image image = sandbox::renderLabViews(*lab, glContext(), {request.at("view")}, settings).front();
-        return {{{"kind", "image"},
-                 {"width", std::to_string(image.width)},
-                 {"height", std::to_string(image.height)},
-                 {"pixels", std::string(image.pixels.begin(), image.pixels.end())}}};
+        const std::vector<sandbox::Image> images =
+            sandbox::renderLabViews(*lab, glContext(), splitLines(request.at("views")), settings);
+        std::string pixels;  // the images one after the other, all of the settings' size
+        for (const sandbox::Image& image : images) pixels.append(image.pixels.begin(), image.pixels.end());
+        return {{{"kind", "images"},
+                 {"width", std::to_string(images.empty() ? 0 : images.front().width)},
+                 {"height", std::to_string(images.empty() ? 0 : images.front().height)},
+                 {"pixels", pixels}}};
     }
     Message error(const std::string& kind, const std::string& message) const {
         // The student's files by the names of their repository, not of the worker's tree.
@@ -491,19 +494,27 @@ std::vector<glm::vec4> evaluateInWorker(const std::vector<std::string>& includes
     return values;
 }
 
-sandbox::Image renderInWorker(const std::string& lab, const std::string& view, const sandbox::RenderSettings& settings) {
+std::vector<sandbox::Image> renderInWorker(const std::string& lab, const std::vector<std::string>& views,
+                                           const sandbox::RenderSettings& settings) {
     const Message reply = client().request({{{"kind", "render"},
                                              {"lab", lab},
-                                             {"view", view},
+                                             {"views", joinLines(views)},
                                              {"width", std::to_string(settings.width)},
                                              {"height", std::to_string(settings.height)},
                                              {"frames", std::to_string(settings.frames)},
                                              {"sets", joinLines(settings.sets)}}});
-    sandbox::Image image(parseCount(reply.at("width"), "width"), parseCount(reply.at("height"), "height"));
+    const int width = parseCount(reply.at("width"), "width"), height = parseCount(reply.at("height"), "height");
     const std::string& pixels = reply.at("pixels");
-    if (pixels.size() != image.pixels.size()) throw ProtocolError("the GL worker sent an image of the wrong size");
-    std::copy(pixels.begin(), pixels.end(), image.pixels.begin());
-    return image;
+    const std::size_t bytes = std::size_t(width) * std::size_t(height) * sandbox::Image::kChannels;
+    if (pixels.size() != views.size() * bytes) throw ProtocolError("the GL worker sent images of the wrong size");
+    std::vector<sandbox::Image> images;
+    for (std::size_t i = 0; i < views.size(); ++i) {
+        sandbox::Image image(width, height);
+        std::copy(pixels.begin() + std::ptrdiff_t(i * bytes), pixels.begin() + std::ptrdiff_t((i + 1) * bytes),
+                  image.pixels.begin());
+        images.push_back(std::move(image));
+    }
+    return images;
 }
 
 bool startWorkerBeforeTests() {

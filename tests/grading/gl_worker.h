@@ -39,7 +39,9 @@ struct StudentCodeFailed : std::runtime_error {
 // StudentCodeFailed as above.
 std::vector<glm::vec4> evaluateInWorker(const std::vector<std::string>& includes, const std::string& body,
                                         const std::vector<GpuCase>& cases, const std::vector<GpuTexture>& textures);
-sandbox::Image renderInWorker(const std::string& lab, const std::string& view, const sandbox::RenderSettings& settings);
+// The views of `lab` with one set-up of it, in order.
+std::vector<sandbox::Image> renderInWorker(const std::string& lab, const std::vector<std::string>& views,
+                                           const sandbox::RenderSettings& settings);
 // Starts the worker before the tests (a GoogleTest environment), so that its start-up is no
 // test's time. Returns true, for a static initialiser.
 bool startWorkerBeforeTests();

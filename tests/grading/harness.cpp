@@ -319,35 +319,76 @@ std::vector<glm::vec4> evaluateGlslHere(const std::vector<std::string>& includes
     return results;
 }
 
-sandbox::Image renderView(const std::string& lab, const std::string& view, Shaders which,
-                          const sandbox::RenderSettings& settings) {
+namespace {
+
+std::map<std::string, sandbox::Image>& viewCache() {
     static std::map<std::string, sandbox::Image> cache;
+    return cache;
+}
+std::string viewKey(const std::string& lab, const std::string& view, Shaders which,
+                    const sandbox::RenderSettings& settings) {
     std::ostringstream key;
     key << lab << "/" << view << "/" << int(which) << "/" << settings.width << "x" << settings.height << "/"
         << settings.frames;
     for (const auto& s : settings.sets) key << "/" << s;
-    if (auto it = cache.find(key.str()); it != cache.end()) return it->second;
-    sandbox::Image image;
-    if (which == Shaders::Student) {
-        image = renderInWorker(lab, view, settings);
-    } else if (!haveReferenceSolutions()) {
-        const std::string shipped = referenceImageFolder() + "/" + referenceImageName(lab, view, settings);
-        if (!sandbox::fileExists(shipped))
-            throw std::runtime_error("the reference image " + sandbox::displayPath(shipped) +
-                                     " is not in the handout (the instructor's ./sandbox handout makes it)");
-        image = sandbox::readPng(shipped);
-    } else {
-        useShaders(which);
-        std::unique_ptr<sandbox::Lab> instance = sandbox::makeLab(lab);
-        image = sandbox::renderLabViews(*instance, glContext(), {view}, settings).front();
-        if (!config().recordReferences.empty()) {
-            const fs::path to = fs::path(config().recordReferences) / referenceImageName(lab, view, settings);
-            fs::create_directories(to.parent_path());
-            sandbox::writePng(to.string(), image);
+    return key.str();
+}
+
+// `views` of `lab`, with one set-up: the student's in the worker, the reference here (or, in a
+// handout, the shipped images).
+std::vector<sandbox::Image> render(const std::string& lab, const std::vector<std::string>& views, Shaders which,
+                                   const sandbox::RenderSettings& settings) {
+    if (which == Shaders::Student) return renderInWorker(lab, views, settings);
+    std::vector<sandbox::Image> images;
+    if (!haveReferenceSolutions()) {
+        for (const std::string& view : views) {
+            const std::string shipped = referenceImageFolder() + "/" + referenceImageName(lab, view, settings);
+            if (!sandbox::fileExists(shipped))
+                throw std::runtime_error("the reference image " + sandbox::displayPath(shipped) +
+                                         " is not in the handout (the instructor's ./sandbox handout makes it)");
+            images.push_back(sandbox::readPng(shipped));
         }
+        return images;
     }
-    cache[key.str()] = image;
+    useShaders(which);
+    std::unique_ptr<sandbox::Lab> instance = sandbox::makeLab(lab);
+    images = sandbox::renderLabViews(*instance, glContext(), views, settings);
+    if (!config().recordReferences.empty())
+        for (size_t i = 0; i < views.size(); ++i) {
+            const fs::path to = fs::path(config().recordReferences) / referenceImageName(lab, views[i], settings);
+            fs::create_directories(to.parent_path());
+            sandbox::writePng(to.string(), images[i]);
+        }
+    return images;
+}
+
+}  // namespace
+
+sandbox::Image renderView(const std::string& lab, const std::string& view, Shaders which,
+                          const sandbox::RenderSettings& settings) {
+    const std::string key = viewKey(lab, view, which, settings);
+    if (auto it = viewCache().find(key); it != viewCache().end()) return it->second;
+    const sandbox::Image image = render(lab, {view}, which, settings).front();
+    viewCache()[key] = image;
     return image;
+}
+
+void renderViews(const std::string& lab, const std::vector<std::string>& views, Shaders which,
+                 const sandbox::RenderSettings& settings) {
+    std::vector<std::string> missing;
+    for (const std::string& view : views)
+        if (!viewCache().count(viewKey(lab, view, which, settings))) missing.push_back(view);
+    if (missing.empty()) return;
+    std::vector<sandbox::Image> images;
+    try {
+        images = render(lab, missing, which, settings);
+    } catch (const sandbox::ShaderError&) {
+        if (which != Shaders::Student) throw;
+        return;  // renderView says which view, in the test that renders it
+    } catch (const StudentCodeFailed&) {
+        return;
+    }
+    for (size_t i = 0; i < missing.size(); ++i) viewCache()[viewKey(lab, missing[i], which, settings)] = images[i];
 }
 
 std::vector<ImageArtefact>& currentImages() {

@@ -101,6 +101,12 @@ inline constexpr double kStudentRunSeconds = 30.0;
 // One view of a lab rendered with the given shaders (cached per process).
 sandbox::Image renderView(const std::string& lab, const std::string& view, Shaders which,
                           const sandbox::RenderSettings& settings = {});
+// The views of `views` not cached yet, rendered with ONE set-up of the lab (on llvmpipe a
+// lab's set-up, its programs and textures, is most of a render's time) and cached for
+// renderView. When the student's shaders fail there (a compile error, a hang), nothing is
+// cached: renderView then renders each view on its own and reports what happened to it.
+void renderViews(const std::string& lab, const std::vector<std::string>& views, Shaders which,
+                 const sandbox::RenderSettings& settings = {});
 
 // Compares the student's image with the reference; writes the three images for the report
 // and fails with a message naming how many pixels differ and the worst one.
