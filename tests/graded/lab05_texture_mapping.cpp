@@ -276,29 +276,55 @@ struct BakedPoint {
     glm::vec3 position, normal;  // world space
     float edgeTexels;            // how far the centre is from the triangle's nearest edge, in texels
 };
-std::optional<BakedPoint> pointUnderTexel(const sandbox::MeshData& sphere, int x, int y) {
-    const glm::vec2 size(tm::kBakeWidth, tm::kBakeHeight);
-    const glm::vec2 centre(float(x) + 0.5f, float(y) + 0.5f);  // in texels
-    for (size_t t = 0; t + 2 < sphere.indices.size(); t += 3) {
-        std::array<glm::vec2, 3> corner;
-        for (int k = 0; k < 3; ++k) corner[size_t(k)] = sphere.uvs[sphere.indices[t + size_t(k)]] * size;
-        const glm::vec3 phi = weightsIn(centre, corner[0], corner[1], corner[2]);
-        if (!std::isfinite(phi.x) || std::min({phi.x, phi.y, phi.z}) < 0.0f) continue;
-        float edge = INFINITY;  // weight k is the distance to the opposite edge over the corner's height
-        for (int k = 0; k < 3; ++k) {
-            const glm::vec2 a = corner[size_t((k + 1) % 3)], b = corner[size_t((k + 2) % 3)];
-            const glm::vec2 along = glm::normalize(b - a);
-            const glm::vec2 toCorner = corner[size_t(k)] - a;
-            const float height = std::abs(toCorner.x * along.y - toCorner.y * along.x);
-            edge = std::min(edge, phi[k] * height);
+class BakedSphere {
+public:
+    BakedSphere()
+        : mesh_(sandbox::makeUVSphere(sandbox::scene::kSphere.radius, tm::kBakeTessellation.segments,
+                                      tm::kBakeTessellation.rings)),
+          cells_(size_t(kColumns * kRows)) {
+        for (size_t t = 0; t + 2 < mesh_.indices.size(); t += 3) {  // each triangle in the cells its box touches
+            const std::array<glm::vec2, 3> c = corners(t);
+            const glm::ivec2 lo = cellOf(glm::min(c[0], glm::min(c[1], c[2])));
+            const glm::ivec2 hi = cellOf(glm::max(c[0], glm::max(c[1], c[2])));
+            for (int y = lo.y; y <= hi.y; ++y)
+                for (int x = lo.x; x <= hi.x; ++x) cells_[size_t(y * kColumns + x)].push_back(t);
         }
-        const auto at = [&](const std::vector<glm::vec3>& v) {
-            return oracle::barycentric(v[sphere.indices[t]], v[sphere.indices[t + 1]], v[sphere.indices[t + 2]], phi);
-        };
-        return BakedPoint{at(sphere.positions), oracle::renormalised(at(sphere.normals)), edge};
     }
-    return std::nullopt;
-}
+    std::optional<BakedPoint> under(int x, int y) const {
+        const glm::vec2 centre(float(x) + 0.5f, float(y) + 0.5f);  // in texels
+        const glm::ivec2 cell = cellOf(centre);
+        for (const size_t t : cells_[size_t(cell.y * kColumns + cell.x)]) {
+            const std::array<glm::vec2, 3> corner = corners(t);
+            const glm::vec3 phi = weightsIn(centre, corner[0], corner[1], corner[2]);
+            if (!std::isfinite(phi.x) || std::min({phi.x, phi.y, phi.z}) < 0.0f) continue;
+            float edge = INFINITY;  // weight k times the corner's height over the opposite edge
+            for (int k = 0; k < 3; ++k) {
+                const glm::vec2 a = corner[size_t((k + 1) % 3)], b = corner[size_t((k + 2) % 3)];
+                const glm::vec2 along = glm::normalize(b - a), toCorner = corner[size_t(k)] - a;
+                edge = std::min(edge, phi[k] * std::abs(toCorner.x * along.y - toCorner.y * along.x));
+            }
+            const auto at = [&](const std::vector<glm::vec3>& v) {
+                return oracle::barycentric(v[mesh_.indices[t]], v[mesh_.indices[t + 1]], v[mesh_.indices[t + 2]], phi);
+            };
+            return BakedPoint{at(mesh_.positions), oracle::renormalised(at(mesh_.normals)), edge};
+        }
+        return std::nullopt;
+    }
+
+private:
+    static constexpr int kCellTexels = 16;
+    static constexpr int kColumns = tm::kBakeWidth / kCellTexels, kRows = tm::kBakeHeight / kCellTexels;
+    std::array<glm::vec2, 3> corners(size_t t) const {
+        const glm::vec2 size(tm::kBakeWidth, tm::kBakeHeight);
+        return {mesh_.uvs[mesh_.indices[t]] * size, mesh_.uvs[mesh_.indices[t + 1]] * size,
+                mesh_.uvs[mesh_.indices[t + 2]] * size};
+    }
+    static glm::ivec2 cellOf(glm::vec2 texels) {
+        return glm::clamp(glm::ivec2(glm::floor(texels / float(kCellTexels))), glm::ivec2(0), glm::ivec2(kColumns - 1, kRows - 1));
+    }
+    sandbox::MeshData mesh_;
+    std::vector<std::vector<size_t>> cells_;  // the triangles that may cover each cell
+};
 
 }  // namespace
 
@@ -330,7 +356,7 @@ GRADED_DIAGNOSIS(Lab05, PerspectiveIsWorldLinear, PerspectiveSeen, seen) {
 GRADED_DIAGNOSIS(Lab05, PerspectiveViewIsPerspectiveCorrect, FloorSeen, seen) {
     constexpr int kSuspectLevels = 3;
     const sandbox::scene::Panel panel =
-        sandbox::scene::panelAt(tm::kPerspectiveLayout, kUvColourView.width, kUvColourView.height, kYourPanel);
+        sandbox::scene::panelAt(tm::kPerspectiveLayout, kViews.width, kViews.height, kYourPanel);
     const std::vector<ScreenTriangle> triangles = floorOnScreen(panel);
     std::vector<size_t> explained(kPerspectiveSuspects.size(), 0);
     for (size_t i = 0; i < seen.wrong.size(); ++i) {
@@ -420,52 +446,66 @@ GRADED_TEST(Lab05, PerspectiveCorrectMatchesFormula, 3) {
 // ---------------------------------------------------------------- baking
 
 GRADED_TEST(Lab05, BakedTexelsAreBlinnPhong, 5) {
-    // The bake view as ImageBake renders it: Blinn-Phong seen from the default camera, baked.
-    constexpr int kProbeStep = 5;            // texels between probes, each way
-    constexpr float kEdgeTexels = 0.75f;     // probes this far inside their triangle at least
+    // The bake view as ImageBake renders it: its left panel shows the baked texture
+    // kBakeMinification times smaller, so each pixel centre falls halfway between two texels
+    // each way (f = 0.5) and GL_LINEAR shows the mean of those four texels.
+    constexpr int kProbeStep = 2;            // pixels between probes, each way
+    constexpr float kEdgeTexels = 0.5f;      // each texel's centre this far inside its triangle at least
     constexpr glm::vec2 kProbeUvMin{0.02f, 0.1f}, kProbeUvMax{0.98f, 0.9f};  // away from the seam and poles
-    constexpr int kBakeLevels = 1;           // the 8-bit baked texture, shown texel for texel
-    constexpr size_t kLeastProbes = 2000;
-    const sandbox::RenderSettings& settings = kBakeView;
-    const sandbox::Image image = studentView("bake", settings);
+    constexpr int kBakeLevels = 1;           // 8-bit texels, their mean rounded to 8 bits
+    constexpr size_t kLeastProbes = 500;
+    const sandbox::Image image = studentView("bake");
     const sandbox::scene::Panel panel = sandbox::scene::panelAt(tm::kBakeLayout, image.width, image.height, 0);
-    ASSERT_EQ(glm::ivec2(panel.width, panel.height), glm::ivec2(tm::kBakeWidth, tm::kBakeHeight))
-        << "grader: the baked texture's panel is not one pixel per texel";
-    const sandbox::MeshData sphere =
-        sandbox::makeUVSphere(sandbox::scene::kSphere.radius, tm::kBakeTessellation.segments, tm::kBakeTessellation.rings);
+    // Where the panel letterboxes the texture (textured_draw.h's letterbox).
+    const glm::ivec2 shown(tm::kBakeWidth / kBakeMinification, tm::kBakeHeight / kBakeMinification);
+    const glm::ivec2 at(panel.x + (panel.width - shown.x) / 2, panel.y + (panel.height - shown.y) / 2);
+    ASSERT_EQ(panel.width, shown.x) << "grader: the baked texture's panel is not kBakeMinification times smaller";
+    const BakedSphere sphere;
     const sandbox::scene::Lighting& l = sandbox::scene::kDefaultLighting;
     const oracle::Material material{l.material.ka, l.material.kd, l.material.ks, l.material.p};
+    // A texel's 8-bit colour: Blinn-Phong at the point under it, as the default camera sees it.
+    const auto texel = [&](int x, int y) -> std::optional<glm::ivec3> {
+        const std::optional<BakedPoint> p = sphere.under(x, y);
+        if (!p || p->edgeTexels < kEdgeTexels) return std::nullopt;
+        const glm::vec3 L = oracle::blinnPhong(material, {l.light.position, l.light.intensity}, l.ambientIntensity,
+                                               p->position, p->normal, sandbox::scene::kSphereEye);
+        return glm::ivec3(glm::round(glm::clamp(L, 0.0f, 1.0f) * float(kMaxLevel)));
+    };
     size_t probes = 0, wrong = 0;
     std::string example;
     int worst = kBakeLevels;
-    for (int y = 0; y < tm::kBakeHeight; y += kProbeStep)
-        for (int x = 0; x < tm::kBakeWidth; x += kProbeStep) {
-            const glm::vec2 uv((float(x) + 0.5f) / float(tm::kBakeWidth), (float(y) + 0.5f) / float(tm::kBakeHeight));
+    for (int py = 0; py < shown.y; py += kProbeStep)
+        for (int px = 0; px < shown.x; px += kProbeStep) {
+            const glm::vec2 uv((float(px) + 0.5f) / float(shown.x), (float(py) + 0.5f) / float(shown.y));
             if (glm::any(glm::lessThan(uv, kProbeUvMin)) || glm::any(glm::greaterThan(uv, kProbeUvMax))) continue;
-            const std::optional<BakedPoint> p = pointUnderTexel(sphere, x, y);
-            if (!p || p->edgeTexels < kEdgeTexels) continue;
+            const glm::ivec2 first = kBakeMinification * glm::ivec2(px, py) + kBakeMinification / 2 - 1;
+            glm::vec3 sum(0.0f);
+            bool all = true;
+            for (int k = 0; k < 4 && all; ++k) {
+                const std::optional<glm::ivec3> t = texel(first.x + k % 2, first.y + k / 2);
+                all = t.has_value();
+                if (all) sum += glm::vec3(*t);
+            }
+            if (!all) continue;
             ++probes;
-            const glm::vec3 L = oracle::blinnPhong(material, {l.light.position, l.light.intensity}, l.ambientIntensity,
-                                                   p->position, p->normal, sandbox::scene::kSphereEye);
-            const glm::ivec3 want(glm::round(glm::clamp(L, 0.0f, 1.0f) * float(kMaxLevel)));
-            const glm::ivec3 yours = graded::rgb(image, panel.x + x, panel.y + y);
-            const glm::ivec3 off = glm::abs(yours - want);
-            if (std::max({off.x, off.y, off.z}) <= kBakeLevels) continue;
+            const glm::ivec3 want(glm::round(sum / 4.0f)), yours = graded::rgb(image, at.x + px, at.y + py);
+            const glm::ivec3 difference = glm::abs(yours - want);
+            const int off = std::max({difference.x, difference.y, difference.z});
+            if (off <= kBakeLevels) continue;
             ++wrong;
-            if (std::max({off.x, off.y, off.z}) > worst) {
-                worst = std::max({off.x, off.y, off.z});
-                example = "texel (" + std::to_string(x) + ", " + std::to_string(y) + "), uv (" + str(uv.x) + ", " +
-                          str(uv.y) + "), the sphere point " + str(p->position) + " with the normal " + str(p->normal) +
-                          ": expected " + graded::str(want) + ", yours " + graded::str(yours);
+            if (off > worst) {
+                worst = off;
+                example = "uv (" + str(uv.x) + ", " + str(uv.y) + "), texels (" + std::to_string(first.x) + ".." +
+                          std::to_string(first.x + 1) + ", " + std::to_string(first.y) + ".." +
+                          std::to_string(first.y + 1) + "): expected their mean " + graded::str(want) + ", yours " +
+                          graded::str(yours);
             }
         }
-    ASSERT_GE(probes, kLeastProbes) << "grader: too few texels of the baked texture to probe";
+    ASSERT_GE(probes, kLeastProbes) << "grader: too few pixels of the baked texture to probe";
     if (wrong)
-        ADD_FAILURE() << "将着色结果绘制到纹理中 Baking: each texel of the baked texture (the bake view's left panel, your "
-                         "textureKd of it) must hold the Blinn-Phong colour of the sphere point under it, seen from the "
-                         "default camera. "
-                      << wrong << " of " << probes << " probe texels differ by more than " << kBakeLevels
-                      << "/255; the most at " << example
-                      << ". The texture is shown at its own size, one pixel per texel: textureKd must read it at uv "
-                         "as it is (no 1 - v).";
+        ADD_FAILURE() << "将着色结果绘制到纹理中 Baking: each texel of the baked texture must hold the Blinn-Phong colour "
+                         "of the sphere point under it, seen from the default camera; the bake view's left panel shows "
+                         "the texture (your textureKd of it, bilinear, a quarter of its size). "
+                      << wrong << " of " << probes << " probe pixels differ by more than " << kBakeLevels
+                      << "/255; the most at " << example << ". textureKd must read the texture at uv as it is (no 1 - v).";
 }

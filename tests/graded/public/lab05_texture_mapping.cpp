@@ -86,6 +86,12 @@ void expectMatchesGl(const std::string& function, const Call& call, const std::v
     ADD_FAILURE() << message << "\n" << hint;
 }
 
+// A view against the reference, both rendered as lab05_views.h says.
+void expectViewMatchesReference(const std::string& view, const std::string& whatItShows) {
+    const sandbox::Image expected = labView(view, Shaders::Reference), yours = labView(view, Shaders::Student);
+    expectOk(imagesMatch(view, expected, yours), "\nThe " + view + " view shows " + whatItShows + ".");
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------- kd from the texture
@@ -157,7 +163,7 @@ GRADED_TEST(Lab05, PerspectiveViewIsPerspectiveCorrect, 8) {
     constexpr float kDiagonalEndShare = 0.2f;    // of its length, left out at each end
     constexpr int kBendLevels = 6;               // how far the affine uv is off there, at least
     constexpr float kBentShare = 0.5f;           // ... at this share of those pixels
-    const sandbox::Image image = studentView("perspective", kUvColourView);
+    const sandbox::Image image = studentView("perspective");
     const auto panel = [&](int i) { return sandbox::scene::panelAt(tm::kPerspectiveLayout, image.width, image.height, i); };
     const FloorView floor(panel(kYourPanel));
     const std::vector<FloorPixel> probes = floor.interior(kProbeStep);
@@ -219,28 +225,23 @@ GRADED_TEST(Lab05, PerspectiveViewIsPerspectiveCorrect, 8) {
 // ---------------------------------------------------------------- every view against the reference
 
 GRADED_TEST(Lab05, ImageSpaces, 2) {
-    graded::expectViewMatchesReference(kLab, "spaces", squarePanels(tm::kSpacesLayout),
-                                       "the Earth on a sphere from two cameras (your textureKd) and the texture itself "
-                                       "with the mesh's uv layout over it");
+    expectViewMatchesReference("spaces", "the Earth on a sphere from two cameras (your textureKd) and the texture "
+                                         "itself with the mesh's uv layout over it");
 }
 GRADED_TEST(Lab05, ImageTextured, 2) {
-    graded::expectViewMatchesReference(kLab, "textured", squarePanels(tm::kTexturedLayout),
-                                       "Blinn-Phong with kd = textureKd(texture, uv) and ka = kd: the Earth, and the "
-                                       "checkered vase");
+    expectViewMatchesReference("textured", "Blinn-Phong with kd = textureKd(texture, uv) and ka = kd: the Earth, and "
+                                           "the checkered vase");
 }
 GRADED_TEST(Lab05, ImagePerspective, 2) {
-    // With uv as the colour, the render PerspectiveViewIsPerspectiveCorrect probes (rendered once).
-    graded::expectViewMatchesReference(kLab, "perspective", kUvColourView,
-                                       "the floor's uv as a colour (--set uv_colours=true): interpolated on the screen "
-                                       "(left, bent along the diagonal) and your perspective-correct uv (right)");
+    expectViewMatchesReference("perspective", "the floor's uv as a colour (--set uv_colours=true): interpolated on "
+                                              "the screen (left, bent along the diagonal) and your perspective-correct "
+                                              "uv (right)");
 }
 GRADED_TEST(Lab05, ImageFiltering, 2) {
-    graded::expectViewMatchesReference(kLab, "filtering", squarePanels(tm::kFilteringLayout),
-                                       "a magnified 8 x 8 checker: GL_NEAREST | your bilinear() | GL_LINEAR; a "
-                                       "minified floor without and with mipmaps, and which mip level is sampled");
+    expectViewMatchesReference("filtering", "a magnified 8 x 8 checker: GL_NEAREST | your bilinear() | GL_LINEAR; a "
+                                            "minified floor without and with mipmaps, and which mip level is sampled");
 }
 GRADED_TEST(Lab05, ImageBake, 2) {
-    graded::expectViewMatchesReference(kLab, "bake", kBakeView,
-                                       "the shading baked into a texture (shown by your textureKd), the sphere wearing "
-                                       "it, and the live shading");
+    expectViewMatchesReference("bake", "the shading baked into a texture (shown by your textureKd), the sphere "
+                                       "wearing it, and the live shading");
 }

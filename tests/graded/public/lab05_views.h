@@ -18,24 +18,24 @@
 
 namespace lab05 {
 
-inline constexpr int kPanelSize = 96;  // a square panel of the whole-view comparisons
-inline sandbox::RenderSettings squarePanels(const sandbox::scene::PanelLayout& layout, int size = kPanelSize) {
-    return {layout.columns * size, layout.rows * size};
-}
-
-// The perspective view with uv as the colour. Portrait panels, so that the floor's near edge is
-// in the picture: llvmpipe (both back-ends) interpolates `noperspective` outputs wrongly in
-// a triangle it clips at the bottom edge (square panels show it: the near triangle black).
-inline constexpr int kFloorPanelWidth = 160, kFloorPanelHeight = 240;
-inline const sandbox::RenderSettings kUvColourView{tm::kPerspectiveLayout.columns * kFloorPanelWidth,
-                                                   kFloorPanelHeight, {"uv_colours=true"}};
+// Every view rendered together at one size (renderViews: one set-up of the lab per process,
+// most of a render's time). Portrait panels, so that the perspective view's floor has its near
+// edge in the picture: llvmpipe (both back-ends) interpolates `noperspective` outputs wrongly in
+// a triangle it clips at the bottom edge (square panels show it: the near triangle black). uv as
+// colours in the perspective view (the other views have no such parameter). The bake view's
+// texture panel is kBakeMinification times smaller than the texture.
+inline constexpr int kBakeMinification = 4;
+inline const sandbox::RenderSettings kViews{tm::kBakeLayout.columns * tm::kBakeWidth / kBakeMinification, 260,
+                                            {"uv_colours=true"}};
+inline const std::vector<std::string> kViewsTogether = {"spaces", "textured", "perspective", "filtering", "bake"};
 inline constexpr int kAffinePanel = 0, kYourPanel = 1;
-// The bake view with its baked texture's panel one pixel per texel.
-inline const sandbox::RenderSettings kBakeView{tm::kBakeLayout.columns * tm::kBakeWidth, tm::kBakeHeight};
 
-inline sandbox::Image studentView(const std::string& view, const sandbox::RenderSettings& settings) {
-    return grading::renderView(kLab, view, grading::Shaders::Student, settings);
+// A view as every lab 05 test sees it (rendered with all the others).
+inline sandbox::Image labView(const std::string& view, grading::Shaders which) {
+    grading::renderViews(kLab, kViewsTogether, which, kViews);
+    return grading::renderView(kLab, view, which, kViews);
 }
+inline sandbox::Image studentView(const std::string& view) { return labView(view, grading::Shaders::Student); }
 
 // A pixel of a panel (row 0 at the bottom) whose centre's ray meets the floor at `point`.
 struct FloorPixel {
