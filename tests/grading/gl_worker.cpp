@@ -33,6 +33,8 @@ namespace {
 // Start-up: a context on llvmpipe, on a busy machine.
 constexpr double kWorkerStartSeconds = 30.0;
 constexpr double kWorkerFinishSeconds = 5.0;
+// Of a test's time left, what a tentative request may take (the rest is for asking again).
+constexpr double kTentativeShare = 0.5;
 // The worker lives for one lab's tests; each request has its test's time limit besides.
 constexpr double kWorkerCpuSeconds = 1800.0;
 // llvmpipe's JIT and its threads (one per core) need room of their own.
@@ -283,7 +285,9 @@ public:
         if (child_) child_->finish(kWorkerFinishSeconds);
     }
 
-    Message request(Message m) {
+    // A speculative request (Speculation::Tentative) has a share of the time left and, when it
+    // runs out, blames no file: the worker is ended, and its caller asks again, piece by piece.
+    Message request(Message m, Speculation speculation = Speculation::None) {
         start();
         // A view runs every function of its files; a GLSL body only the functions it calls.
         const bool evaluate = m.at("kind") == "evaluate";
@@ -296,12 +300,17 @@ public:
         for (const auto& [file, timeout] : timedOut_)
             if (!evaluate || timeout.inView) skip.push_back(file);
         m.fields["skip"] = joinLines(skip);
-        const double seconds = secondsForStudentCode();
+        const bool tentative = speculation == Speculation::Tentative;
+        const double seconds = secondsForStudentCode() * (tentative ? kTentativeShare : 1.0);
         const Clock::time_point deadline = after(seconds);
         writeAll(child_->in(), encode(m));
         std::vector<std::string> current, built;
         for (;;) {
             std::optional<Message> reply = receive(deadline);
+            if (!reply && tentative) {
+                stop();
+                throw StudentCodeFailed("the GL worker did not answer a tentative request in " + str(float(seconds)) + " s");
+            }
             if (!reply) timedOut(seconds, current.empty() ? built : current, calls);
             const std::string& kind = reply->at("kind");
             if (kind == "using") current = splitLines(reply->at("files"));
@@ -495,14 +504,15 @@ std::vector<glm::vec4> evaluateInWorker(const std::vector<std::string>& includes
 }
 
 std::vector<sandbox::Image> renderInWorker(const std::string& lab, const std::vector<std::string>& views,
-                                           const sandbox::RenderSettings& settings) {
+                                           const sandbox::RenderSettings& settings, Speculation speculation) {
     const Message reply = client().request({{{"kind", "render"},
                                              {"lab", lab},
                                              {"views", joinLines(views)},
                                              {"width", std::to_string(settings.width)},
                                              {"height", std::to_string(settings.height)},
                                              {"frames", std::to_string(settings.frames)},
-                                             {"sets", joinLines(settings.sets)}}});
+                                             {"sets", joinLines(settings.sets)}}},
+                                           speculation);
     const int width = parseCount(reply.at("width"), "width"), height = parseCount(reply.at("height"), "height");
     const std::string& pixels = reply.at("pixels");
     const std::size_t bytes = std::size_t(width) * std::size_t(height) * sandbox::Image::kChannels;

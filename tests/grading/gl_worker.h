@@ -39,9 +39,14 @@ struct StudentCodeFailed : std::runtime_error {
 // StudentCodeFailed as above.
 std::vector<glm::vec4> evaluateInWorker(const std::vector<std::string>& includes, const std::string& body,
                                         const std::vector<GpuCase>& cases, const std::vector<GpuTexture>& textures);
+// Tentative: a request made ahead of need (several views at once), which may take only half
+// of the test's time left and, when that runs out, blames no student file for the time-out:
+// the caller asks again for what it needs, and that request blames the file that hangs.
+enum class Speculation { None, Tentative };
 // The views of `lab` with one set-up of it, in order.
 std::vector<sandbox::Image> renderInWorker(const std::string& lab, const std::vector<std::string>& views,
-                                           const sandbox::RenderSettings& settings);
+                                           const sandbox::RenderSettings& settings,
+                                           Speculation speculation = Speculation::None);
 // Starts the worker before the tests (a GoogleTest environment), so that its start-up is no
 // test's time. Returns true, for a static initialiser.
 bool startWorkerBeforeTests();

@@ -15,6 +15,7 @@
 #include <iomanip>
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 
 #include "app/lab_registry.h"
@@ -337,8 +338,9 @@ std::string viewKey(const std::string& lab, const std::string& view, Shaders whi
 // `views` of `lab`, with one set-up: the student's in the worker, the reference here (or, in a
 // handout, the shipped images).
 std::vector<sandbox::Image> render(const std::string& lab, const std::vector<std::string>& views, Shaders which,
-                                   const sandbox::RenderSettings& settings) {
-    if (which == Shaders::Student) return renderInWorker(lab, views, settings);
+                                   const sandbox::RenderSettings& settings,
+                                   Speculation speculation = Speculation::None) {
+    if (which == Shaders::Student) return renderInWorker(lab, views, settings, speculation);
     std::vector<sandbox::Image> images;
     if (!haveReferenceSolutions()) {
         for (const std::string& view : views) {
@@ -375,17 +377,22 @@ sandbox::Image renderView(const std::string& lab, const std::string& view, Shade
 
 void renderViews(const std::string& lab, const std::vector<std::string>& views, Shaders which,
                  const sandbox::RenderSettings& settings) {
+    // The student's views that failed together are rendered one by one from then on.
+    static std::set<std::string> failed;
     std::vector<std::string> missing;
     for (const std::string& view : views)
         if (!viewCache().count(viewKey(lab, view, which, settings))) missing.push_back(view);
-    if (missing.empty()) return;
+    const std::string together = viewKey(lab, joinLines(views), which, settings);
+    if (missing.empty() || failed.count(together)) return;
     std::vector<sandbox::Image> images;
     try {
-        images = render(lab, missing, which, settings);
+        images = render(lab, missing, which, settings, Speculation::Tentative);
     } catch (const sandbox::ShaderError&) {
         if (which != Shaders::Student) throw;
-        return;  // renderView says which view, in the test that renders it
+        failed.insert(together);  // renderView says which view, in the test that renders it
+        return;
     } catch (const StudentCodeFailed&) {
+        failed.insert(together);
         return;
     }
     for (size_t i = 0; i < missing.size(); ++i) viewCache()[viewKey(lab, missing[i], which, settings)] = images[i];

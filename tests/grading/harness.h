@@ -103,8 +103,10 @@ sandbox::Image renderView(const std::string& lab, const std::string& view, Shade
                           const sandbox::RenderSettings& settings = {});
 // The views of `views` not cached yet, rendered with ONE set-up of the lab (on llvmpipe a
 // lab's set-up, its programs and textures, is most of a render's time) and cached for
-// renderView. When the student's shaders fail there (a compile error, a hang), nothing is
-// cached: renderView then renders each view on its own and reports what happened to it.
+// renderView. The student's views are asked for tentatively (gl_worker.h: half the test's time
+// left, and a hang blames no file): when they fail together (a compile error, a hang), nothing
+// is cached and they are rendered one by one from then on, each test's own view reporting what
+// happened to it.
 void renderViews(const std::string& lab, const std::vector<std::string>& views, Shaders which,
                  const sandbox::RenderSettings& settings = {});
 
