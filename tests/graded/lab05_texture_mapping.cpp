@@ -2,7 +2,7 @@
 // textureKd and bilinear against a C++ oracle of the GL spec's GL_LINEAR (GL 3.3 core, 3.8.11:
 // i0 = floor(u W - 0.5), alpha = frac(u W - 0.5), GL_REPEAT: i mod W), perspectiveVarying and
 // perspectiveCorrect against their formulas, and the bake view's baked texels against
-// Blinn-Phong at the sphere point under each texel, seen from the default camera. This file also
+// ka Ia + kd I / r^2 max(0, n·l) at the sphere point under each texel (ks = 0). This file also
 // names the likely mistake behind a failure of the public tests (public/lab05_texture_mapping.cpp,
 // 38 points; their diagnoses, grading/diagnosis.h).
 #include <algorithm>
@@ -445,15 +445,15 @@ GRADED_TEST(Lab05, PerspectiveCorrectMatchesFormula, 3) {
 
 // ---------------------------------------------------------------- baking
 
-GRADED_TEST(Lab05, BakedTexelsAreBlinnPhong, 5) {
-    // The bake view as ImageBake renders it: its left panel shows the baked texture
+GRADED_TEST(Lab05, BakedTexelsMatchFormula, 5) {
+    // The bake view as ImageBake renders it (ks = 0: ambient and diffuse): its left panel shows the baked texture
     // kBakeMinification times smaller, so each pixel centre falls halfway between two texels
     // each way (f = 0.5) and GL_LINEAR shows the mean of those four texels.
-    constexpr int kProbeStep = 2;            // pixels between probes, each way
+    constexpr int kProbeStep = 1;            // every pixel of the panel
     constexpr float kEdgeTexels = 0.5f;      // each texel's centre this far inside its triangle at least
     constexpr glm::vec2 kProbeUvMin{0.02f, 0.1f}, kProbeUvMax{0.98f, 0.9f};  // away from the seam and poles
     constexpr int kBakeLevels = 1;           // 8-bit texels, their mean rounded to 8 bits
-    constexpr size_t kLeastProbes = 500;
+    constexpr size_t kLeastProbes = 2000;
     const sandbox::Image image = studentView("bake");
     const sandbox::scene::Panel panel = sandbox::scene::panelAt(tm::kBakeLayout, image.width, image.height, 0);
     // Where the panel letterboxes the texture (textured_draw.h's letterbox).
@@ -462,8 +462,8 @@ GRADED_TEST(Lab05, BakedTexelsAreBlinnPhong, 5) {
     ASSERT_EQ(panel.width, shown.x) << "grader: the baked texture's panel is not kBakeMinification times smaller";
     const BakedSphere sphere;
     const sandbox::scene::Lighting& l = sandbox::scene::kDefaultLighting;
-    const oracle::Material material{l.material.ka, l.material.kd, l.material.ks, l.material.p};
-    // A texel's 8-bit colour: Blinn-Phong at the point under it, as the default camera sees it.
+    const oracle::Material material{l.material.ka, l.material.kd, glm::vec3(0.0f), l.material.p};  // --set ks=0
+    // A texel's 8-bit colour: ambient and diffuse at the point under it.
     const auto texel = [&](int x, int y) -> std::optional<glm::ivec3> {
         const std::optional<BakedPoint> p = sphere.under(x, y);
         if (!p || p->edgeTexels < kEdgeTexels) return std::nullopt;
@@ -503,8 +503,8 @@ GRADED_TEST(Lab05, BakedTexelsAreBlinnPhong, 5) {
         }
     ASSERT_GE(probes, kLeastProbes) << "grader: too few pixels of the baked texture to probe";
     if (wrong)
-        ADD_FAILURE() << "将着色结果绘制到纹理中 Baking: each texel of the baked texture must hold the Blinn-Phong colour "
-                         "of the sphere point under it, seen from the default camera; the bake view's left panel shows "
+        ADD_FAILURE() << "将着色结果绘制到纹理中 Baking: with ks = 0 each texel of the baked texture must hold "
+                         "ka Ia + kd (I / r^2) max(0, n·l) at the sphere point under it; the bake view's left panel shows "
                          "the texture (your textureKd of it, bilinear, a quarter of its size). "
                       << wrong << " of " << probes << " probe pixels differ by more than " << kBakeLevels
                       << "/255; the most at " << example << ". textureKd must read the texture at uv as it is (no 1 - v).";

@@ -3,7 +3,8 @@
 // at uv inside and outside [0, 1]: GL is the oracle. perspectiveVarying and perspectiveCorrect
 // together on triangles built from the world-space weights their uv must come from; the
 // perspective view's uv, pixel by pixel, against the floor ray-cast through each pixel's
-// centre (public/lab05_views.h); every view against the reference render. The C++ oracles of
+// centre (public/lab05_views.h); the baked sphere against the live one (ambient and diffuse do
+// not depend on the viewer); every view against the reference render. The C++ oracles of
 // the formulas, and naming the likely mistake behind a failure here (diagnosis.h), are hidden
 // (lab05_texture_mapping.cpp).
 #include <algorithm>
@@ -108,7 +109,7 @@ GRADED_TEST(Lab05, TextureKdIsTheTexture, 5) {
 
 // ---------------------------------------------------------------- bilinear interpolation by hand
 
-GRADED_TEST(Lab05, BilinearMatchesGlLinear, 9) {
+GRADED_TEST(Lab05, BilinearMatchesGlLinear, 8) {
     graded::Random random = randomFor(0);
     expectMatchesGl("bilinear", [](const std::string& s) { return "bilinear(" + s + ", uv)"; }, makeTextures(random, TexelFilter::Linear), 4, kGlLinearTolerance,
                     "双线性插值 Bilinear interpolation: what GL_LINEAR does, from the four texels nearest uv. Measure "
@@ -119,7 +120,7 @@ GRADED_TEST(Lab05, BilinearMatchesGlLinear, 9) {
 
 // ---------------------------------------------------------------- perspective-correct interpolation
 
-GRADED_TEST(Lab05, PerspectiveIsWorldLinear, 6) {
+GRADED_TEST(Lab05, PerspectiveIsWorldLinear, 5) {
     // uv is linear in the WORLD: a point with world weights b has uv = sum b_i uv_i. The
     // rasteriser gives its SCREEN weights phi_i = b_i w_i / sum b_j w_j; blending
     // perspectiveVarying with them and then perspectiveCorrect must give that uv back.
@@ -154,7 +155,7 @@ GRADED_TEST(Lab05, PerspectiveIsWorldLinear, 6) {
                      "divides the blended uv / w by the blended 1 / w.";
 }
 
-GRADED_TEST(Lab05, PerspectiveViewIsPerspectiveCorrect, 8) {
+GRADED_TEST(Lab05, PerspectiveViewIsPerspectiveCorrect, 7) {
     constexpr int kProbeStep = 2;        // every other pixel of the panel
     constexpr int kUvLevels = 1;         // 8-bit colour of uv / tiles, rounded
     constexpr size_t kLeastProbes = 1000;
@@ -220,6 +221,53 @@ GRADED_TEST(Lab05, PerspectiveViewIsPerspectiveCorrect, 8) {
     const std::string likely = diagnosis(seen);
     if (!likely.empty()) message += "\nLikely mistake: " + likely;
     ADD_FAILURE() << message << "\n" << graded::compareWithReference(kLab, "perspective --set uv_colours=true");
+}
+
+// ---------------------------------------------------------------- baking
+
+GRADED_TEST(Lab05, BakedDiffuseIsLive, 3) {
+    // The views have ks = 0 (public/lab05_views.h): ambient and diffuse alone, which do not
+    // depend on the viewer, so the sphere wearing the texture baked for the default camera (the
+    // middle panel, your textureKd of it) must look as the live shading (right) from the same camera.
+    constexpr int kLiveLevels = 2;  // 8-bit texels blended bilinearly, and the live pixel rounded
+    constexpr size_t kLeastPixels = 1000;
+    const sandbox::Image image = studentView("bake");
+    const auto panel = [&](int i) { return sandbox::scene::panelAt(tm::kBakeLayout, image.width, image.height, i); };
+    const sandbox::scene::Panel baked = panel(1), live = panel(2);
+    const glm::ivec3 background(glm::round(sandbox::scene::kClearColour * float(kMaxLevel)));
+    const auto sphereAround = [&](const sandbox::scene::Panel& p, int x, int y) {  // the 3x3 pixels around
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx)
+                if (graded::rgb(image, p.x + x + dx, p.y + y + dy) == background) return false;
+        return true;
+    };
+    size_t pixels = 0, wrong = 0;
+    int most = kLiveLevels;
+    std::string example;
+    for (int y = 1; y + 1 < baked.height; ++y)
+        for (int x = 1; x + 1 < baked.width; ++x) {
+            if (!sphereAround(live, x, y)) continue;
+            ++pixels;
+            const glm::ivec3 b = graded::rgb(image, baked.x + x, baked.y + y), l = graded::rgb(image, live.x + x, live.y + y);
+            const glm::ivec3 off = glm::abs(b - l);
+            if (std::max({off.x, off.y, off.z}) <= kLiveLevels) continue;
+            ++wrong;
+            if (std::max({off.x, off.y, off.z}) > most) {
+                most = std::max({off.x, off.y, off.z});
+                example = graded::pixelName(baked.x + x, baked.y + y, image.height) + ": baked " + graded::str(b) +
+                          ", live " + graded::str(l) + " (at " + graded::pixelName(live.x + x, live.y + y, image.height) +
+                          ")";
+            }
+        }
+    ASSERT_GE(pixels, kLeastPixels) << "grader: the bake view's live panel shows too little of the sphere";
+    if (wrong)
+        ADD_FAILURE() << "将着色结果绘制到纹理中 Baking: ambient and diffuse do not depend on the viewer, so with ks = 0 the "
+                         "sphere wearing the baked texture (the bake view's middle panel) must look as the live "
+                         "Blinn-Phong (right), seen from the same camera. "
+                      << wrong << " of " << pixels << " pixels of the sphere differ by more than " << kLiveLevels
+                      << "/255, the most at " << example
+                      << ". The middle panel reads the baked texture with your textureKd at the sphere's uv: no 1 - v."
+                      << "\n" << graded::compareWithReference(kLab, "bake --set ks=0");
 }
 
 // ---------------------------------------------------------------- every view against the reference

@@ -22,11 +22,12 @@ namespace lab05 {
 // most of a render's time). Portrait panels, so that the perspective view's floor has its near
 // edge in the picture: llvmpipe (both back-ends) interpolates `noperspective` outputs wrongly in
 // a triangle it clips at the bottom edge (square panels show it: the near triangle black). uv as
-// colours in the perspective view (the other views have no such parameter). The bake view's
-// texture panel is kBakeMinification times smaller than the texture.
+// colours in the perspective view (the other views have no such parameter), and no specular
+// term (ks = 0): what is left does not depend on the view, so the baked sphere must look as the
+// live one. The bake view's texture panel is kBakeMinification times smaller than the texture.
 inline constexpr int kBakeMinification = 4;
 inline const sandbox::RenderSettings kViews{tm::kBakeLayout.columns * tm::kBakeWidth / kBakeMinification, 260,
-                                            {"uv_colours=true"}};
+                                            {"uv_colours=true", "ks=0"}};
 inline const std::vector<std::string> kViewsTogether = {"spaces", "textured", "perspective", "filtering", "bake"};
 inline constexpr int kAffinePanel = 0, kYourPanel = 1;
 
