@@ -162,10 +162,8 @@ const std::vector<TextureSuspect> kBilinearSuspects = {
 void expectMatchesSpec(const std::string& function, const std::function<std::string(const std::string&)>& call,
                        int channels, float tolerance, const std::vector<TextureSuspect>& suspects,
                        const std::string& hint) {
-    graded::Random texturesFrom(kSeed, graded::Random::Floats::Bits, graded::Random::Units::Ball);
-    graded::Random uvFrom(kSeed + 1, graded::Random::Floats::Bits, graded::Random::Units::Ball);
-    TextureSeen seen{makeTextures(texturesFrom, TexelFilter::Linear), {}, {}};
-    seen.cases = makeUvCases(uvFrom, seen.textures.size());
+    auto [textures, cases] = makeTextureCases();
+    TextureSeen seen{std::move(textures), std::move(cases), {}};
     seen.got = graded::runStudent({tm::kTextureMappingFile}, perTexture(seen.textures.size(), call), seen.cases,
                                   seen.textures);
     int wrong = 0;
@@ -395,7 +393,7 @@ GRADED_TEST(Lab05, BilinearMatchesFormula, 7) {
 }
 
 GRADED_TEST(Lab05, PerspectiveVaryingMatchesFormula, 3) {
-    graded::Random random(kSeed + 3, graded::Random::Floats::Bits, graded::Random::Units::Ball);
+    graded::Random random(kSeed + 3, graded::Random::Floats::Bits);
     std::vector<GpuCase> cases;
     for (int i = 0; i < kPerspectiveCases; ++i)
         cases.push_back({{glm::vec4(random.uniform(-kUvExtent, kUvExtent), random.uniform(-kUvExtent, kUvExtent),
@@ -419,7 +417,7 @@ GRADED_TEST(Lab05, PerspectiveVaryingMatchesFormula, 3) {
 }
 
 GRADED_TEST(Lab05, PerspectiveCorrectMatchesFormula, 3) {
-    graded::Random random(kSeed + 4, graded::Random::Floats::Bits, graded::Random::Units::Ball);
+    graded::Random random(kSeed + 4, graded::Random::Floats::Bits);
     std::vector<GpuCase> cases;
     for (int i = 0; i < kPerspectiveCases; ++i) {
         const float inverseW = 1.0f / random.logUniform(kMinW, kMaxW);

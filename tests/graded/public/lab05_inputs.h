@@ -74,6 +74,19 @@ inline std::string perTexture(size_t textures, const std::function<std::string(c
     return body;
 }
 
+// The textures (GL_LINEAR) and the cases of every texture test: the public ones against GL's
+// texture(), the hidden ones against the GL spec's formula.
+struct TextureCases {
+    std::vector<GpuTexture> textures;
+    std::vector<GpuCase> cases;
+};
+inline TextureCases makeTextureCases() {
+    graded::Random texels(kSeed, graded::Random::Floats::Bits), uvs(kSeed + 1, graded::Random::Floats::Bits);
+    TextureCases c{makeTextures(texels, TexelFilter::Linear), {}};
+    c.cases = makeUvCases(uvs, c.textures.size());
+    return c;
+}
+
 // What a texture test saw, for the hidden diagnoses (grading/diagnosis.h).
 struct TextureSeen {
     std::vector<GpuTexture> textures;

@@ -34,15 +34,11 @@ using graded::expectOk;
 
 // llvmpipe's GL_LINEAR weighs the texels with 8 bits of the fraction (a weight is off by up
 // to 1/256, so each of the two lerps by up to 1/256 of the texels' difference): 2 levels, and
-// one for rounding. A bilinear() that is right by the formula is within it; the mistakes are
+// one for its 8-bit result. A bilinear() that is right by the formula is within it; the mistakes are
 // off by a good share of a texel's difference at most uv.
 constexpr float kGlLinearTolerance = 3.0f / float(kMaxLevel);
 // textureKd calls texture() as GL's own lookup does: the same value.
 constexpr float kSameLookup = 1e-6f;
-
-graded::Random randomFor(std::uint32_t offset) {
-    return graded::Random(kSeed + offset, graded::Random::Floats::Bits, graded::Random::Units::Ball);
-}
 
 std::string levels(const glm::vec4& c, int channels) {
     std::string s = "(";
@@ -53,10 +49,9 @@ std::string levels(const glm::vec4& c, int channels) {
 // The student's `call` at every case against GL's texture() at the same uv, `channels` of
 // them (rgb, or rgba), within `tolerance`; the hidden diagnosis names the likely mistake.
 using Call = std::function<std::string(const std::string& sampler)>;  // a vec4 expression of uv
-void expectMatchesGl(const std::string& function, const Call& call, const std::vector<GpuTexture>& textures,
-                     int channels, float tolerance, const std::string& hint) {
-    graded::Random random = randomFor(1);
-    const std::vector<GpuCase> cases = makeUvCases(random, textures.size());
+void expectMatchesGl(const std::string& function, const Call& call, int channels, float tolerance,
+                     const std::string& hint) {
+    const auto [textures, cases] = makeTextureCases();
     const auto yours = graded::runStudent({tm::kTextureMappingFile}, perTexture(textures.size(), call), cases, textures);
     const auto gl = graded::runStudent({}, perTexture(textures.size(), [](const std::string& s) {
         return "texture(" + s + ", uv)";
@@ -98,9 +93,8 @@ void expectViewMatchesReference(const std::string& view, const std::string& what
 // ---------------------------------------------------------------- kd from the texture
 
 GRADED_TEST(Lab05, TextureKdIsTheTexture, 5) {
-    graded::Random random = randomFor(0);
-    expectMatchesGl("textureKd", [](const std::string& s) { return "vec4(textureKd(" + s + ", uv), 0.0)"; },
-                    makeTextures(random, TexelFilter::Linear), 3, kSameLookup,
+    expectMatchesGl("textureKd", [](const std::string& s) { return "vec4(textureKd(" + s + ", uv), 0.0)"; }, 3,
+                    kSameLookup,
                     "纹理映射 Texture mapping: 物体表面每一个点都对应纹理上的一个点 — kd at the shading point is the "
                     "texture's colour at its uv, textureKd(albedo, uv) = texture(albedo, uv).rgb: GL filters "
                     "(here GL_LINEAR) and wraps (GL_REPEAT) as the texture says. uv (0, 0) is the image's bottom-left "
@@ -110,8 +104,7 @@ GRADED_TEST(Lab05, TextureKdIsTheTexture, 5) {
 // ---------------------------------------------------------------- bilinear interpolation by hand
 
 GRADED_TEST(Lab05, BilinearMatchesGlLinear, 8) {
-    graded::Random random = randomFor(0);
-    expectMatchesGl("bilinear", [](const std::string& s) { return "bilinear(" + s + ", uv)"; }, makeTextures(random, TexelFilter::Linear), 4, kGlLinearTolerance,
+    expectMatchesGl("bilinear", [](const std::string& s) { return "bilinear(" + s + ", uv)"; }, 4, kGlLinearTolerance,
                     "双线性插值 Bilinear interpolation: what GL_LINEAR does, from the four texels nearest uv. Measure "
                     "from the texel CENTRES, st = uv * size - 0.5; the four texels are floor(st) + (0 or 1, 0 or 1), "
                     "weighted by f = st - floor(st) towards +x and +y: lerp(lerp(t00, t10, f.x), lerp(t01, t11, f.x), "
@@ -125,7 +118,7 @@ GRADED_TEST(Lab05, PerspectiveIsWorldLinear, 5) {
     // rasteriser gives its SCREEN weights phi_i = b_i w_i / sum b_j w_j; blending
     // perspectiveVarying with them and then perspectiveCorrect must give that uv back.
     constexpr float kUvTolerance = 1e-4f;  // relative to max(1, |uv|): float rounding of uv / w and 1 / w
-    graded::Random random = randomFor(2);
+    graded::Random random(kSeed + 2, graded::Random::Floats::Bits);
     const std::vector<PerspectivePoint> points = makePerspectivePoints(random);
     std::vector<GpuCase> cases;
     for (const PerspectivePoint& p : points) cases.push_back(encode(p));
