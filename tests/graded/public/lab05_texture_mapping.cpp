@@ -259,7 +259,9 @@ GRADED_TEST(Lab05, BakedDiffuseIsLive, 3) {
                          "Blinn-Phong (right), seen from the same camera. "
                       << wrong << " of " << pixels << " pixels of the sphere differ by more than " << kLiveLevels
                       << "/255, the most at " << example
-                      << ". The middle panel reads the baked texture with your textureKd at the sphere's uv: no 1 - v."
+                      << ". The middle panel reads the baked texture with your textureKd at the sphere's uv: no 1 - v. "
+                         "(In ./sandbox check the texture is baked with your own barycentric() and interpolate(), the "
+                         "lab's C++ part: their tests say whether they are right.)"
                       << "\n" << graded::compareWithReference(kLab, "bake --set ks=0");
 }
 
