@@ -234,9 +234,9 @@ const std::vector<PerspectiveSuspect> kPerspectiveSuspects = {
 // The floor's triangles on the screen of one panel: each corner's pixel position and clip w,
 // so each pixel's screen weights, for the suspects above.
 struct ScreenTriangle {
-    std::array<glm::vec2, 3> pixel;  // panel pixels, row 0 at the bottom
-    glm::vec3 w;
-    std::array<glm::vec2, 3> uv;
+    std::array<glm::vec2, 3> pixel;  // panel pixels (screen space), row 0 at the bottom
+    glm::vec3 w;                     // clip-space w of each corner
+    std::array<glm::vec2, 3> uv;     // texture space
 };
 std::vector<ScreenTriangle> floorOnScreen(const sandbox::scene::Panel& panel) {
     const glm::mat4 toClip = sandbox::scene::fittedProjection(sandbox::scene::kLens, panel.aspect()) *

@@ -61,7 +61,7 @@ inline std::vector<GpuCase> makeUvCases(graded::Random& random, size_t textures)
         }
     return cases;
 }
-inline glm::vec2 uvOf(const GpuCase& c) { return glm::vec2(c.in[0]); }
+inline glm::vec2 uvOf(const GpuCase& c) { return glm::vec2(c.in[0]); }  // texture space
 inline size_t textureOf(const GpuCase& c) { return size_t(c.in[0].z); }
 
 // A GLSL body that sets result = call(the case's sampler) at uv, e.g.
@@ -102,8 +102,9 @@ struct TextureSeen {
 // world (clip = sum_i b_i clip_i) and the screen is clip.xy / clip.w, so
 // phi_i = b_i w_i / sum_j b_j w_j. The uv the point must get is sum_i b_i uv_i.
 struct PerspectivePoint {
-    std::array<glm::vec2, 3> uv;
-    glm::vec3 w, world, screen;
+    std::array<glm::vec2, 3> uv;  // the corners', texture space
+    glm::vec3 w;                  // the corners' clip-space w (view-space depth, -z)
+    glm::vec3 world, screen;      // the point's barycentric weights in the world and on the screen
     glm::vec2 uvInTheWorld() const { return world.x * uv[0] + world.y * uv[1] + world.z * uv[2]; }
 };
 constexpr int kPerspectiveCases = 1024;
