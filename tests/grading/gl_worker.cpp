@@ -33,6 +33,8 @@ namespace {
 // Start-up: a context on llvmpipe, on a busy machine.
 constexpr double kWorkerStartSeconds = 30.0;
 constexpr double kWorkerFinishSeconds = 5.0;
+// Of a test's time left, what a tentative request may take (the rest is for asking again).
+constexpr double kTentativeShare = 0.5;
 // The worker lives for one lab's tests; each request has its test's time limit besides.
 constexpr double kWorkerCpuSeconds = 1800.0;
 // llvmpipe's JIT and its threads (one per core) need room of their own.
@@ -180,7 +182,14 @@ private:
         std::vector<GpuCase> cases(inputs.size() / 4);
         for (std::size_t i = 0; i < cases.size(); ++i)
             for (int k = 0; k < 4; ++k) cases[i].in[k] = inputs[i * 4 + k];
-        const auto values = evaluateGlslHere(splitLines(request.at("includes")), request.at("body"), cases);
+        std::vector<GpuTexture> textures;
+        for (const TextureField& t : takeTextures(request)) {
+            GpuTexture texture{t.sampler, sandbox::Image(t.width, t.height),
+                               t.linear ? TexelFilter::Linear : TexelFilter::Nearest};
+            std::copy(t.rgba.begin(), t.rgba.end(), texture.image.pixels.begin());
+            textures.push_back(std::move(texture));
+        }
+        const auto values = evaluateGlslHere(splitLines(request.at("includes")), request.at("body"), cases, textures);
         return {{{"kind", "values"}, {"values", packFloats(values)}}};
     }
     Message render(const Message& request) {
@@ -190,11 +199,14 @@ private:
         settings.frames = parseCount(request.at("frames"), "frames");
         settings.sets = splitLines(request.at("sets"));
         std::unique_ptr<sandbox::Lab> lab = sandbox::makeLab(request.at("lab"));
-        const sandbox::Image image = sandbox::renderLabViews(*lab, glContext(), {request.at("view")}, settings).front();
-        return {{{"kind", "image"},
-                 {"width", std::to_string(image.width)},
-                 {"height", std::to_string(image.height)},
-                 {"pixels", std::string(image.pixels.begin(), image.pixels.end())}}};
+        const std::vector<sandbox::Image> images =
+            sandbox::renderLabViews(*lab, glContext(), splitLines(request.at("views")), settings);
+        std::string pixels;  // the images one after the other, all of the settings' size
+        for (const sandbox::Image& image : images) pixels.append(image.pixels.begin(), image.pixels.end());
+        return {{{"kind", "images"},
+                 {"width", std::to_string(images.empty() ? 0 : images.front().width)},
+                 {"height", std::to_string(images.empty() ? 0 : images.front().height)},
+                 {"pixels", pixels}}};
     }
     Message error(const std::string& kind, const std::string& message) const {
         // The student's files by the names of their repository, not of the worker's tree.
@@ -273,7 +285,9 @@ public:
         if (child_) child_->finish(kWorkerFinishSeconds);
     }
 
-    Message request(Message m) {
+    // A speculative request (Speculation::Tentative) has a share of the time left and, when it
+    // runs out, blames no file: the worker is ended, and its caller asks again, piece by piece.
+    Message request(Message m, Speculation speculation = Speculation::None) {
         start();
         // A view runs every function of its files; a GLSL body only the functions it calls.
         const bool evaluate = m.at("kind") == "evaluate";
@@ -286,12 +300,17 @@ public:
         for (const auto& [file, timeout] : timedOut_)
             if (!evaluate || timeout.inView) skip.push_back(file);
         m.fields["skip"] = joinLines(skip);
-        const double seconds = secondsForStudentCode();
+        const bool tentative = speculation == Speculation::Tentative;
+        const double seconds = secondsForStudentCode() * (tentative ? kTentativeShare : 1.0);
         const Clock::time_point deadline = after(seconds);
         writeAll(child_->in(), encode(m));
         std::vector<std::string> current, built;
         for (;;) {
             std::optional<Message> reply = receive(deadline);
+            if (!reply && tentative) {
+                stop();
+                throw StudentCodeFailed("the GL worker did not answer a tentative request in " + str(float(seconds)) + " s");
+            }
             if (!reply) timedOut(seconds, current.empty() ? built : current, calls);
             const std::string& kind = reply->at("kind");
             if (kind == "using") current = splitLines(reply->at("files"));
@@ -468,29 +487,44 @@ int runGlWorker(const std::string& tree) {
 }
 
 std::vector<glm::vec4> evaluateInWorker(const std::vector<std::string>& includes, const std::string& body,
-                                        const std::vector<GpuCase>& cases) {
+                                        const std::vector<GpuCase>& cases, const std::vector<GpuTexture>& textures) {
     std::vector<glm::vec4> inputs;
     for (const GpuCase& c : cases) inputs.insert(inputs.end(), c.in.begin(), c.in.end());
-    const Message reply = client().request(
-        {{{"kind", "evaluate"}, {"includes", joinLines(includes)}, {"body", body}, {"cases", packFloats(inputs)}}});
+    Message request{
+        {{"kind", "evaluate"}, {"includes", joinLines(includes)}, {"body", body}, {"cases", packFloats(inputs)}}};
+    std::vector<TextureField> fields;
+    for (const GpuTexture& t : textures)
+        fields.push_back({t.sampler, t.image.width, t.image.height, t.filter == TexelFilter::Linear,
+                          std::string(t.image.pixels.begin(), t.image.pixels.end())});
+    putTextures(request, fields);
+    const Message reply = client().request(request);
     std::vector<glm::vec4> values = unpackFloats(reply.at("values"));
     if (values.size() != cases.size()) throw ProtocolError("the GL worker answered with the wrong number of values");
     return values;
 }
 
-sandbox::Image renderInWorker(const std::string& lab, const std::string& view, const sandbox::RenderSettings& settings) {
+std::vector<sandbox::Image> renderInWorker(const std::string& lab, const std::vector<std::string>& views,
+                                           const sandbox::RenderSettings& settings, Speculation speculation) {
     const Message reply = client().request({{{"kind", "render"},
                                              {"lab", lab},
-                                             {"view", view},
+                                             {"views", joinLines(views)},
                                              {"width", std::to_string(settings.width)},
                                              {"height", std::to_string(settings.height)},
                                              {"frames", std::to_string(settings.frames)},
-                                             {"sets", joinLines(settings.sets)}}});
-    sandbox::Image image(parseCount(reply.at("width"), "width"), parseCount(reply.at("height"), "height"));
+                                             {"sets", joinLines(settings.sets)}}},
+                                           speculation);
+    const int width = parseCount(reply.at("width"), "width"), height = parseCount(reply.at("height"), "height");
     const std::string& pixels = reply.at("pixels");
-    if (pixels.size() != image.pixels.size()) throw ProtocolError("the GL worker sent an image of the wrong size");
-    std::copy(pixels.begin(), pixels.end(), image.pixels.begin());
-    return image;
+    const std::size_t bytes = std::size_t(width) * std::size_t(height) * sandbox::Image::kChannels;
+    if (pixels.size() != views.size() * bytes) throw ProtocolError("the GL worker sent images of the wrong size");
+    std::vector<sandbox::Image> images;
+    for (std::size_t i = 0; i < views.size(); ++i) {
+        sandbox::Image image(width, height);
+        std::copy(pixels.begin() + std::ptrdiff_t(i * bytes), pixels.begin() + std::ptrdiff_t((i + 1) * bytes),
+                  image.pixels.begin());
+        images.push_back(std::move(image));
+    }
+    return images;
 }
 
 bool startWorkerBeforeTests() {
