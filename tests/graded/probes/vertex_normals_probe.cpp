@@ -5,30 +5,16 @@
 //   output:  normals K, then K lines "x y z" (hex floats: exact; NaN and Inf as nan, inf)
 #include <cinttypes>
 #include <cstdio>
-#include <cstdlib>
-#include <string_view>
 #include <vector>
 
+#include "probe_io.h"
 #include "probe_main.h"
 #include "vertex_normals.h"
 
 namespace {
 
-bool readFloat(std::FILE* in, float& value) {
-    char token[64];
-    if (std::fscanf(in, "%63s", token) != 1) return false;
-    char* end = nullptr;
-    value = std::strtof(token, &end);
-    return end != token && *end == '\0';
-}
-
-bool readCount(std::FILE* in, const char* label, std::size_t& count) {
-    char word[32];
-    unsigned long long n = 0;
-    if (std::fscanf(in, "%31s %llu", word, &n) != 2 || std::string_view(word) != label) return false;
-    count = std::size_t(n);
-    return true;
-}
+using probe::readCount;
+using probe::readFloat;
 
 bool readMesh(std::FILE* in, std::vector<glm::vec3>& positions, std::vector<std::uint32_t>& indices) {
     std::size_t count = 0;

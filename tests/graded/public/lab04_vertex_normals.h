@@ -22,6 +22,7 @@
 
 #include "geometry/mesh.h"
 #include "harness.h"
+#include "public/probe_answers.h"
 #include "student_cpp.h"
 
 namespace lab04 {
@@ -191,18 +192,8 @@ inline std::string probeInput(const Mesh& mesh) {
 // "normals K" and K lines of three floats (hex, nan, inf), as the probe writes them.
 inline bool parseNormals(const std::string& output, std::vector<vec3>& normals) {
     std::istringstream in(output);
-    std::string word, token;
-    std::size_t count = 0;
-    if (!(in >> word >> count) || word != "normals") return false;
-    normals.resize(count);
-    for (vec3& n : normals)
-        for (int i = 0; i < 3; ++i) {
-            if (!(in >> token)) return false;
-            char* end = nullptr;
-            n[i] = std::strtof(token.c_str(), &end);
-            if (end == token.c_str() || *end != '\0') return false;
-        }
-    return !(in >> token);
+    std::string rest;
+    return graded::readVectors(in, "normals", normals) && !(in >> rest);
 }
 
 // Runs the student's computeVertexNormals on `mesh`. A compile error, crash, hang or exception
