@@ -36,6 +36,7 @@
 
 #include "gl/gl.h"
 #include "image/image.h"
+#include "texture/conventions.h"  // the CPU side of the conventions above
 
 namespace sandbox {
 
@@ -131,7 +132,7 @@ private:
 // An RGBA8 cube map: six square faces of one size, in the face convention above.
 class CubeMap {
 public:
-    static constexpr int kFaces = 6;
+    static constexpr int kFaces = kCubeFaces;
 
     CubeMap() = default;
     // Faces in GL order +X, -X, +Y, -Y, +Z, -Z. Throws sandbox::Error unless all six are
@@ -173,13 +174,5 @@ private:
     TextureName name_;
     int faceSize_ = 0;
 };
-
-// ---- CPU side of the conventions above (no GL needed) ----
-
-// Unit direction of lat-long coordinates (u, v) in 0..1, and back.
-glm::vec3 latLongDirection(glm::vec2 uv);
-glm::vec2 directionToLatLong(glm::vec3 direction);
-// Bilinear sample of a lat-long map in a direction (wraps in u, clamps in v).
-glm::vec4 sampleLatLong(const Image& latLong, glm::vec3 direction);
 
 }  // namespace sandbox

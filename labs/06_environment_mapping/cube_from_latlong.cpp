@@ -22,8 +22,8 @@ glm::vec3 cubeFaceDirection(int face, float s, float t) {
     return face >= 0 && face < 6 ? axes[face] : glm::vec3(0.0f);
 }
 
-std::array<sandbox::Image, sandbox::CubeMap::kFaces> cubeFacesFromLatLong(const sandbox::Image& latLong, int faceSize) {
-    std::array<sandbox::Image, sandbox::CubeMap::kFaces> faces;
+std::array<sandbox::Image, sandbox::kCubeFaces> cubeFacesFromLatLong(const sandbox::Image& latLong, int faceSize) {
+    std::array<sandbox::Image, sandbox::kCubeFaces> faces;
     if (latLong.empty() || faceSize < 1) return faces;
     // TODO: for each face and each pixel (x, y) of it:
     //         s = (x + 0.5) / faceSize,  t = 1 - (y + 0.5) / faceSize   (the face's top row is t = 0)
@@ -31,7 +31,7 @@ std::array<sandbox::Image, sandbox::CubeMap::kFaces> cubeFacesFromLatLong(const 
     //         faces[face].set(x, y, round(255 * colour))
     //
     // The starter samples one direction per face, through its centre.
-    for (int face = 0; face < sandbox::CubeMap::kFaces; ++face) {
+    for (int face = 0; face < sandbox::kCubeFaces; ++face) {
         const glm::vec4 c = sandbox::sampleLatLong(latLong, cubeFaceDirection(face, 0.5f, 0.5f));
         faces[face] = sandbox::Image(faceSize, faceSize, glm::u8vec4(glm::round(c * 255.0f)));
     }

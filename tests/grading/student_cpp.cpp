@@ -46,6 +46,10 @@ constexpr std::uint64_t kStudentProcesses = 64;
 // The probe's answer for the largest meshes is a few MiB; more is not an answer.
 constexpr std::size_t kMaxOutputFileBytes = std::size_t(64) << 20;
 
+// Where a program's framework files are (StudentProgram::framework), and their folder in a build.
+constexpr const char* kFrameworkRoot = "common";
+constexpr const char* kFrameworkFolder = "framework";
+
 // Directories joined with kListSeparator by tests/CMakeLists.txt.
 constexpr char kListSeparator = '|';
 
@@ -124,7 +128,8 @@ std::vector<std::pair<int, std::string>> splicedLines(const std::string& text) {
 // An #include of the student's file that reaches outside the lab's headers and the system's
 // (and glm's): "file:line: ..." for the student, or "" when there is none. The jail would stop
 // it anyway; this says why, in the student's terms.
-std::string refusedInclude(const std::string& text, const std::string& shownAs, const std::string& labDir) {
+std::string refusedInclude(const std::string& text, const std::string& shownAs, const std::string& labDir,
+                           const std::string& frameworkDir) {
     // # or the digraph %:, comments allowed before "include"; GCC's #include_next and #import
     // read a file as #include does.
     static const std::regex directive(R"(^\s*(#|%:)\s*(/\*.*?\*/\s*)*(include|include_next|import)\b\s*(.*)$)");
@@ -140,15 +145,17 @@ std::string refusedInclude(const std::string& text, const std::string& shownAs, 
         if (sandbox::nameLeavesFolder(name.string()))
             return where + " leaves your file's folder: include the lab's headers by their name "
                            "(\"vertex_normals.h\") and the system's and glm's with <...>";
-        if (a[1] == "\"" && !fs::is_regular_file(fs::path(labDir) / name))
+        if (a[1] == "\"" && !fs::is_regular_file(fs::path(labDir) / name) &&
+            !fs::is_regular_file(fs::path(frameworkDir) / name))
             return where + ": no such header in your file's folder (a quoted #include names a header of "
-                           "the lab's folder; the system's and glm's take <...>)";
+                           "the lab's folder or one the lab's headers include; the system's and glm's take <...>)";
     }
     return "";
 }
 
 // Copies of what a build needs and nothing else of the project: the student's file and the
-// lab's headers in lab/, the probe and its headers in probe/.
+// lab's headers in lab/, the probe and its headers in probe/, the framework files the program
+// lists in framework/ (as they are below common/).
 void copyBuildInputs(const StudentProgram& program, const StudentFile& file, const std::string& dir) {
     const std::string root = sandbox::sourceRoot();
     fs::create_directories(dir + "/lab");
@@ -161,6 +168,11 @@ void copyBuildInputs(const StudentProgram& program, const StudentFile& file, con
     for (const auto& entry : fs::directory_iterator(probe.parent_path()))
         if (entry.is_regular_file() && (entry.path().extension() == ".h" || entry.path() == probe))
             fs::copy_file(entry.path(), dir + "/probe/" + entry.path().filename().string());
+    for (const std::string& file : program.framework) {
+        const fs::path target = fs::path(dir) / kFrameworkFolder / fs::path(file).lexically_relative(kFrameworkRoot);
+        fs::create_directories(target.parent_path());
+        fs::copy_file(root + "/" + file, target);
+    }
 }
 
 // Programs that timed out, and the test they did it in.
@@ -215,16 +227,22 @@ const StudentBuild& compileStudentProgram(const StudentProgram& program) {
     }
     const std::string dir = freshFolder("build");
     copyBuildInputs(program, file, dir);
-    const std::string refused = refusedInclude(sandbox::readTextFile(file.path), file.shownAs, dir + "/lab");
+    const std::string frameworkDir = dir + "/" + kFrameworkFolder;
+    const std::string refused = refusedInclude(sandbox::readTextFile(file.path), file.shownAs, dir + "/lab", frameworkDir);
     if (!refused.empty()) {
         build.messages = "your " + file.shownAs + " cannot be built:\n" + refused;
         return build;
     }
     const std::string executable = dir + "/" + fs::path(program.probe).stem().string();
-    std::vector<std::string> args = {SANDBOX_CXX_COMPILER, kStandard, kOptimisation, "-I" + dir + "/lab"};
+    std::vector<std::string> args = {SANDBOX_CXX_COMPILER, kStandard, kOptimisation, "-I" + dir + "/lab",
+                                     "-I" + frameworkDir};
     for (const std::string& include : splitList(SANDBOX_GLM_INCLUDE_DIRS)) args.insert(args.end(), {"-isystem", include});
     args.insert(args.end(), {dir + "/probe/" + fs::path(program.probe).filename().string(),
-                             dir + "/lab/" + program.studentFile, "-o", executable});
+                             dir + "/lab/" + program.studentFile});
+    for (const std::string& framework : program.framework)
+        if (fs::path(framework).extension() == ".cpp")
+            args.push_back((fs::path(frameworkDir) / fs::path(framework).lexically_relative(kFrameworkRoot)).string());
+    args.insert(args.end(), {"-o", executable});
     sandbox::ProcessOptions options;
     options.timeoutSeconds = kCompileSeconds;
     const Jailed jailed = jail(args, studentJail(dir, kCompileSeconds, kCompileMemoryBytes, kCompileFileBytes), options);
@@ -239,6 +257,7 @@ const StudentBuild& compileStudentProgram(const StudentProgram& program) {
     const std::string messages =
         renamePaths(result.err + result.out, {{dir + "/lab/" + program.studentFile, file.shownAs},
                                               {dir + "/lab/", "labs/" + program.labFolder + "/"},
+                                              {frameworkDir + "/", std::string(kFrameworkRoot) + "/"},
                                               {dir + "/probe/", fs::path(program.probe).parent_path().string() + "/"}});
     build.messages = "your " + file.shownAs + " does not compile";
     if (!result.exited) build.messages += " (the compiler " + result.describe(kCompileSeconds) + ")";

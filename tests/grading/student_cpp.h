@@ -21,6 +21,7 @@
 //   if (!run.failure.empty()) FAIL() << "your function " << run.failure;
 //   ... parse run.output ...
 #include <string>
+#include <vector>
 
 namespace grading {
 
@@ -30,6 +31,10 @@ struct StudentProgram {
     std::string labFolder;    // "04_shading_frequency"
     std::string studentFile;  // "vertex_normals.cpp", in labs/<labFolder>/
     std::string probe;        // root-relative: "tests/graded/probes/vertex_normals_probe.cpp"
+    // Framework files the lab's headers include, root-relative ("common/texture/conventions.h"),
+    // none of them needing GL: copied with their path below common/, which is on the include
+    // path; the .cpp among them are compiled with the program.
+    std::vector<std::string> framework = {};
 };
 
 // The student's file, by config(): <submission>/labs/<lab>/<file> with --submission,

@@ -12,7 +12,7 @@ namespace {
 struct FaceFrame {
     glm::vec3 axis, sDirection, tDirection;
 };
-constexpr FaceFrame kFaceFrames[sandbox::CubeMap::kFaces] = {
+constexpr FaceFrame kFaceFrames[sandbox::kCubeFaces] = {
     {{+1, 0, 0}, {0, 0, -1}, {0, -1, 0}},  // +X: sc = -rz, tc = -ry
     {{-1, 0, 0}, {0, 0, +1}, {0, -1, 0}},  // -X: sc = +rz, tc = -ry
     {{0, +1, 0}, {+1, 0, 0}, {0, 0, +1}},  // +Y: sc = +rx, tc = +rz
@@ -25,15 +25,15 @@ constexpr float kMaxChannel = 255.0f;
 }  // namespace
 
 glm::vec3 cubeFaceDirection(int face, float s, float t) {
-    if (face < 0 || face >= sandbox::CubeMap::kFaces) return glm::vec3(0.0f);
+    if (face < 0 || face >= sandbox::kCubeFaces) return glm::vec3(0.0f);
     const FaceFrame& frame = kFaceFrames[face];
     return frame.axis + (2.0f * s - 1.0f) * frame.sDirection + (2.0f * t - 1.0f) * frame.tDirection;
 }
 
-std::array<sandbox::Image, sandbox::CubeMap::kFaces> cubeFacesFromLatLong(const sandbox::Image& latLong, int faceSize) {
-    std::array<sandbox::Image, sandbox::CubeMap::kFaces> faces;
+std::array<sandbox::Image, sandbox::kCubeFaces> cubeFacesFromLatLong(const sandbox::Image& latLong, int faceSize) {
+    std::array<sandbox::Image, sandbox::kCubeFaces> faces;
     if (latLong.empty() || faceSize < 1) return faces;
-    for (int face = 0; face < sandbox::CubeMap::kFaces; ++face) {
+    for (int face = 0; face < sandbox::kCubeFaces; ++face) {
         faces[face] = sandbox::Image(faceSize, faceSize);
         for (int y = 0; y < faceSize; ++y)
             for (int x = 0; x < faceSize; ++x) {
