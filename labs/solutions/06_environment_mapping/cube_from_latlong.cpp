@@ -20,7 +20,7 @@ constexpr FaceFrame kFaceFrames[sandbox::kCubeFaces] = {
     {{0, 0, +1}, {+1, 0, 0}, {0, -1, 0}},  // +Z: sc = +rx, tc = -ry
     {{0, 0, -1}, {-1, 0, 0}, {0, -1, 0}},  // -Z: sc = -rx, tc = -ry
 };
-constexpr float kMaxChannel = 255.0f;
+constexpr float kMaxChannel = 255.0f;  // an 8-bit channel's largest level
 
 }  // namespace
 
