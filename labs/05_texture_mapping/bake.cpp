@@ -4,6 +4,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "gl/gl.h"
+#include "scene/optional_uniform.h"
+#include "scene/sphere_scene.h"
+
 namespace texture_mapping {
 namespace {
 
@@ -82,6 +86,32 @@ sandbox::MeshData texelPoints(const TexelSurface& s) {
             points.uvs.emplace_back((x + 0.5f) / float(s.width), (y + 0.5f) / float(s.height));
         }
     return points;
+}
+
+TextureBake::TextureBake(const sandbox::Program& program, const sandbox::MeshData& mesh, int width, int height,
+                         int paddingTexels, const BarycentricFunctions& functions)
+    : program_(program),
+      points_([&] {
+          TexelSurface surface = rasteriseInTextureSpace(mesh, width, height, functions);
+          padUncovered(surface, paddingTexels);
+          return texelPoints(surface);
+      }()),
+      target_(width, height, sandbox::ColorFormat::RGBA8, sandbox::DepthAttachment::None) {}
+
+void TextureBake::shade(const sandbox::App& app, const sandbox::scene::Lighting& lighting, const glm::vec3& eye) {
+    if (shadedWith_ == program_.id()) return;
+    shadedWith_ = program_.id();
+    target_.bind();
+    glDisable(GL_DEPTH_TEST);
+    const glm::vec3& clear = sandbox::scene::kClearColour;
+    glClearColor(clear.r, clear.g, clear.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    program_.use();
+    sandbox::scene::setLighting(program_, lighting);
+    sandbox::scene::setIfUsed(program_, "uEye", eye);
+    points_.drawPoints();
+    glEnable(GL_DEPTH_TEST);
+    app.bindScreen();
 }
 
 }  // namespace texture_mapping

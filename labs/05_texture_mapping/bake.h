@@ -4,11 +4,16 @@
 // triangle, the world position and normal are interpolated from its corners; the GPU then
 // shades each texel once (bake.frag) and the object wears the result as its texture.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "app/app.h"
+#include "framebuffer/framebuffer.h"
+#include "geometry/gpu_mesh.h"
 #include "geometry/mesh.h"
+#include "scene/lighting.h"
 
 namespace texture_mapping {
 
@@ -39,5 +44,23 @@ void padUncovered(TexelSurface& surface, int rounds);
 // One point per covered texel, for GpuMesh::drawPoints with shaders/05_texture_mapping/
 // texture_space.vert: its position and normal, and the texel centre as its uv.
 sandbox::MeshData texelPoints(const TexelSurface& surface);
+
+// The whole bake: the mesh rasterised in texture space once (setup), then every covered texel
+// shaded once by `program` (texture_space.vert + bake.frag) into a width x height RGBA8
+// texture, again only when that program was rebuilt (a shader file reloaded).
+class TextureBake {
+public:
+    TextureBake(const sandbox::Program& program, const sandbox::MeshData& mesh, int width, int height,
+                int paddingTexels, const BarycentricFunctions& functions);
+    // Blinn-Phong with `lighting`, seen from `eye` (world space); leaves the screen bound.
+    void shade(const sandbox::App& app, const sandbox::scene::Lighting& lighting, const glm::vec3& eye);
+    GLuint texture() const { return target_.colorTexture(); }
+
+private:
+    const sandbox::Program& program_;
+    sandbox::GpuMesh points_;
+    sandbox::Framebuffer target_;
+    GLuint shadedWith_ = 0;  // the program id that shaded target_
+};
 
 }  // namespace texture_mapping

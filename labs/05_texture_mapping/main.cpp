@@ -8,7 +8,6 @@
 #include "app/lab_registry.h"
 #include "bake.h"
 #include "barycentric.h"
-#include "framebuffer/framebuffer.h"
 #include "gl/gl.h"
 #include "lab_inputs.h"
 #include "scene.h"
@@ -72,12 +71,8 @@ protected:
         live_ = &app.loadProgram(kTexturedVertexShader, kBakeFragmentShader);
         perspective_ = &app.loadProgram("05_texture_mapping/perspective.vert", "05_texture_mapping/perspective.frag");
         inputs_ = std::make_unique<LabInputs>(app.params());
-        bakeSurface_ = rasteriseInTextureSpace(inputs_->bakeSphere, kBakeWidth, kBakeHeight, barycentricFunctions(app));
-        padUncovered(bakeSurface_, kBakePaddingTexels);
-        bakePoints_ = std::make_unique<sandbox::GpuMesh>(texelPoints(bakeSurface_));
-        baked_ = std::make_unique<sandbox::Framebuffer>(kBakeWidth, kBakeHeight, sandbox::ColorFormat::RGBA8,
-                                                        sandbox::DepthAttachment::None);
-        bakedWith_ = 0;
+        bake_ = std::make_unique<TextureBake>(*bakeShading_, inputs_->bakeSphere, kBakeWidth, kBakeHeight,
+                                              kBakePaddingTexels, barycentricFunctions(app));
     }
     void draw(const sandbox::App& app, const sandbox::View& view, const sandbox::OrbitCamera& camera,
               const Lighting& lighting) override {
@@ -118,10 +113,10 @@ protected:
                 sandbox::Sampler::unbind(kAlbedoUnit);
             });
         } else {
-            bake(app, lighting);
+            bake_->shade(app, lighting, kSphereEye);  // seen from the default camera
             forEachPanel(kBakeLayout, w, h, kClearColour, [&](int i, const Panel& panel) {
                 glActiveTexture(GL_TEXTURE0 + kAlbedoUnit);
-                glBindTexture(GL_TEXTURE_2D, baked_->colorTexture());
+                glBindTexture(GL_TEXTURE_2D, bake_->texture());
                 in.bilinear.bind(kAlbedoUnit);
                 if (i == 0) {
                     setFittedViewport(panel, float(kBakeWidth) / float(kBakeHeight));
@@ -135,22 +130,6 @@ protected:
     }
 
 private:
-    // Shades every baked texel once (again when a shader was reloaded): Blinn-Phong seen from
-    // the default camera, into the baked texture, one point per texel.
-    void bake(const sandbox::App& app, const Lighting& lighting) {
-        if (bakedWith_ == bakeShading_->id()) return;
-        bakedWith_ = bakeShading_->id();
-        baked_->bind();
-        glDisable(GL_DEPTH_TEST);
-        glClearColor(kClearColour.r, kClearColour.g, kClearColour.b, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT);
-        bakeShading_->use();
-        setLighting(*bakeShading_, lighting);
-        setIfUsed(*bakeShading_, "uEye", kSphereEye);
-        bakePoints_->drawPoints();
-        glEnable(GL_DEPTH_TEST);
-        app.bindScreen();
-    }
     // The texture, and over it the sphere's triangles where their uvs put them.
     void drawTextureSpace(const LabInputs& in, const Panel& panel) const {
         setFittedViewport(panel, float(in.earth.width()) / float(in.earth.height()));
@@ -173,10 +152,7 @@ private:
     sandbox::Program *unlit_ = nullptr, *flatUnlit_ = nullptr, *outline_ = nullptr, *flatOutline_ = nullptr;
     sandbox::Program *bakeShading_ = nullptr, *live_ = nullptr, *perspective_ = nullptr;
     std::unique_ptr<LabInputs> inputs_;
-    TexelSurface bakeSurface_;
-    std::unique_ptr<sandbox::GpuMesh> bakePoints_;
-    std::unique_ptr<sandbox::Framebuffer> baked_;
-    GLuint bakedWith_ = 0;  // the bake program that shaded baked_
+    std::unique_ptr<TextureBake> bake_;
 };
 
 }  // namespace
