@@ -45,19 +45,40 @@ GpuEnvironment::GpuEnvironment(const sandbox::Image& map, FacesFromLatLong faces
 GpuEnvironment::GpuEnvironment(const std::array<sandbox::Image, sandbox::CubeMap::kFaces>& faces)
     : cube(faces), faceLayers(faces) {}
 
-EnvDraw::EnvDraw(sandbox::App& app, const sandbox::Program& mirror)
-    : mirror_(mirror),
-      metal_(app.loadProgram(sandbox::scene::kWorldVertexShader, "06_environment_mapping/metal.frag")),
-      sky_(app.loadProgram("06_environment_mapping/sky.vert", "06_environment_mapping/sky.frag")),
-      image_(app.loadProgram("06_environment_mapping/panel.vert", "06_environment_mapping/image.frag")),
+EnvDraw::EnvDraw(sandbox::App& app, const sandbox::Program& mirrorCubeByHand)
+    : image_(app.loadProgram("06_environment_mapping/panel.vert", "06_environment_mapping/image.frag")),
       cross_(app.loadProgram("06_environment_mapping/panel.vert", "06_environment_mapping/cross.frag")),
       sphere_(sandbox::makeUVSphere(kMirrorSphereRadius, kSphereSegments, kSphereRings)),
       torus_(sandbox::makeTorus(kTorusMajor, kTorusMinor, kTorusMajorSegments, kTorusMinorSegments)),
       sphereModel_(glm::translate(glm::mat4(1.0f), kMirrorSphereCentre)),
       torusModel_(glm::rotate(glm::translate(glm::mat4(1.0f), kTorusCentre), glm::radians(kTorusTiltDegrees),
-                              glm::vec3(1.0f, 0.0f, 0.0f))) {}
+                              glm::vec3(1.0f, 0.0f, 0.0f))) {
+    // The stage files of each use and lookup the views draw with (scene.h).
+    struct Variant {
+        Use use;
+        Lookup lookup;
+        const char* vertexShader;
+        const char* fragmentShader;
+    };
+    constexpr const char* kSky = "06_environment_mapping/sky.vert";
+    const char* kWorld = sandbox::scene::kWorldVertexShader;
+    const Variant variants[] = {
+        {Use::Sky, Lookup::CubeByHand, kSky, "06_environment_mapping/sky_cube_by_hand.frag"},
+        {Use::Sky, Lookup::LatLong, kSky, "06_environment_mapping/sky_latlong.frag"},
+        {Use::Sky, Lookup::Cube, kSky, "06_environment_mapping/sky_cube.frag"},
+        {Use::Sky, Lookup::CubeAtLod, kSky, "06_environment_mapping/sky_cube_lod.frag"},
+        {Use::Mirror, Lookup::LatLong, kWorld, "06_environment_mapping/mirror_latlong.frag"},
+        {Use::Mirror, Lookup::Probe, kWorld, "06_environment_mapping/mirror_probe.frag"},
+        {Use::Metal, Lookup::Cube, kWorld, "06_environment_mapping/metal_cube.frag"},
+        {Use::Metal, Lookup::CubeAtLod, kWorld, "06_environment_mapping/metal_cube_lod.frag"},
+    };
+    programs_[{Use::Mirror, Lookup::CubeByHand}] = &mirrorCubeByHand;
+    for (const Variant& v : variants) programs_[{v.use, v.lookup}] = &app.loadProgram(v.vertexShader, v.fragmentShader);
+}
 
-void EnvDraw::bindEnvironment(const sandbox::Program& program, const GpuEnvironment& env, Lookup lookup) const {
+const sandbox::Program& EnvDraw::program(Use use, Lookup lookup) const { return *programs_.at({use, lookup}); }
+
+void EnvDraw::bindEnvironment(const sandbox::Program& program, const GpuEnvironment& env) const {
     env.faceLayers.bind(kFacesUnit);
     env.latLong.bind(kLatLongUnit);
     env.probe.bind(kProbeUnit);
@@ -67,28 +88,28 @@ void EnvDraw::bindEnvironment(const sandbox::Program& program, const GpuEnvironm
     setIfUsed(program, "uEnvProbe", kProbeUnit);
     setIfUsed(program, "uEnvCube", kCubeUnit);
     setIfUsed(program, "uEnvLod", kRoughLod);
-    setIfUsed(program, "uLookup", static_cast<int>(lookup));
 }
 
 void EnvDraw::sky(const GpuEnvironment& env, Lookup lookup, const sandbox::OrbitCamera& camera,
                   const sandbox::scene::Panel& panel) const {
-    sky_.use();
+    const sandbox::Program& sky = program(Use::Sky, lookup);
+    sky.use();
     const glm::mat4 rotation(glm::mat3(camera.view()));  // the sky is infinitely far: no translation
-    sky_.set("uInverseViewRotationProjection",
-             glm::inverse(sandbox::scene::fittedProjection(camera.lens(), panel.aspect()) * rotation));
-    bindEnvironment(sky_, env, lookup);
+    sky.set("uInverseViewRotationProjection",
+            glm::inverse(sandbox::scene::fittedProjection(camera.lens(), panel.aspect()) * rotation));
+    bindEnvironment(sky, env);
     glDepthFunc(GL_LEQUAL);  // depth 1 passes over the cleared depth 1
     screen_.draw();
     glDepthFunc(GL_LESS);
 }
 
-void EnvDraw::drawObjects(const sandbox::Program& program, const GpuEnvironment& env, Lookup lookup,
-                          const sandbox::OrbitCamera& camera, const sandbox::scene::Panel& panel,
-                          const sandbox::scene::Lighting& lighting) const {
+void EnvDraw::drawObjects(Use use, const GpuEnvironment& env, Lookup lookup, const sandbox::OrbitCamera& camera,
+                          const sandbox::scene::Panel& panel, const sandbox::scene::Lighting& lighting) const {
     // A probe is singular straight ahead (its rim): the sky behind comes from the cube map.
     sky(env, lookup == Lookup::Probe ? Lookup::Cube : lookup, camera, panel);
+    const sandbox::Program& program = this->program(use, lookup);
     program.use();
-    bindEnvironment(program, env, lookup);
+    bindEnvironment(program, env);
     sandbox::scene::setCamera(program, camera, panel.aspect());
     sandbox::scene::setLighting(program, lighting);
     for (const auto& [mesh, model] : {std::pair{&sphere_, sphereModel_}, std::pair{&torus_, torusModel_}}) {
@@ -99,12 +120,12 @@ void EnvDraw::drawObjects(const sandbox::Program& program, const GpuEnvironment&
 
 void EnvDraw::mirrors(const GpuEnvironment& env, Lookup lookup, const sandbox::OrbitCamera& camera,
                       const sandbox::scene::Panel& panel) const {
-    drawObjects(mirror_, env, lookup, camera, panel, sandbox::scene::kDefaultLighting);
+    drawObjects(Use::Mirror, env, lookup, camera, panel, sandbox::scene::kDefaultLighting);
 }
 
 void EnvDraw::metal(const GpuEnvironment& env, Lookup lookup, const sandbox::OrbitCamera& camera,
                     const sandbox::scene::Panel& panel, const sandbox::scene::Lighting& lighting) const {
-    drawObjects(metal_, env, lookup, camera, panel, lighting);
+    drawObjects(Use::Metal, env, lookup, camera, panel, lighting);
 }
 
 void EnvDraw::picture(const sandbox::Texture2D& texture, const sandbox::scene::Panel& panel) const {

@@ -3,7 +3,9 @@
 // (mirror.frag, metal.frag), pictures in a panel and the cube cross (scene.h says what each
 // shows). Every direction in world space.
 #include <array>
+#include <map>
 #include <memory>
+#include <utility>
 
 #include "app/app.h"
 #include "camera/camera.h"
@@ -15,8 +17,11 @@
 
 namespace environment_mapping {
 
-// env_lookup.glsl's uLookup: through which encoding the environment is read.
+// Through which encoding the environment is read: env_lookup.glsl's ENV_LOOKUP, which each
+// stage file <use>_<lookup>.frag defines.
 enum class Lookup : int { CubeByHand = 0, LatLong = 1, Probe = 2, Cube = 3, CubeAtLod = 4 };
+// The lab's lit program: the mirrors through the cube map by hand.
+inline constexpr const char* kMirrorCubeByHandShader = "06_environment_mapping/mirror_cube_by_hand.frag";
 
 using FacesFromLatLong = std::array<sandbox::Image, sandbox::CubeMap::kFaces> (*)(const sandbox::Image&, int);
 
@@ -35,8 +40,8 @@ struct GpuEnvironment {
 
 class EnvDraw {
 public:
-    // `mirror` is the lab's lit program (common/world.vert + mirror.frag).
-    EnvDraw(sandbox::App& app, const sandbox::Program& mirror);
+    // `mirrorCubeByHand` is the lab's lit program (common/world.vert + kMirrorCubeByHandShader).
+    EnvDraw(sandbox::App& app, const sandbox::Program& mirrorCubeByHand);
 
     // The environment in the direction of each pixel's view ray, at the far plane.
     void sky(const GpuEnvironment& env, Lookup lookup, const sandbox::OrbitCamera& camera,
@@ -55,12 +60,14 @@ public:
     void crossHair(const sandbox::scene::Panel& panel) const;
 
 private:
-    void bindEnvironment(const sandbox::Program& program, const GpuEnvironment& env, Lookup lookup) const;
-    void drawObjects(const sandbox::Program& program, const GpuEnvironment& env, Lookup lookup,
-                     const sandbox::OrbitCamera& camera, const sandbox::scene::Panel& panel,
-                     const sandbox::scene::Lighting& lighting) const;
+    enum class Use { Sky, Mirror, Metal };
+    const sandbox::Program& program(Use use, Lookup lookup) const;
+    void bindEnvironment(const sandbox::Program& program, const GpuEnvironment& env) const;
+    void drawObjects(Use use, const GpuEnvironment& env, Lookup lookup, const sandbox::OrbitCamera& camera,
+                     const sandbox::scene::Panel& panel, const sandbox::scene::Lighting& lighting) const;
 
-    const sandbox::Program &mirror_, &metal_, &sky_, &image_, &cross_;
+    std::map<std::pair<Use, Lookup>, const sandbox::Program*> programs_;
+    const sandbox::Program &image_, &cross_;
     sandbox::GpuMesh sphere_, torus_;
     glm::mat4 sphereModel_, torusModel_;
     sandbox::ScreenTriangle screen_;

@@ -38,7 +38,7 @@ FacesFromLatLong facesFunction(const sandbox::App& app) {
 
 class EnvironmentMappingLab : public ShadingLab {
 public:
-    EnvironmentMappingLab() : ShadingLab(ShadingStage::Ambient, "06_environment_mapping/mirror.frag") {}
+    EnvironmentMappingLab() : ShadingLab(ShadingStage::Ambient, kMirrorCubeByHandShader) {}
 
     std::string name() const override { return "06_environment_mapping"; }
     std::string summary() const override {

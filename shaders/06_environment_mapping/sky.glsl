@@ -1,4 +1,3 @@
-#version 330 core
 // Lab 06: the environment in the direction of each pixel's view ray (env_lookup.glsl).
 #include "06_environment_mapping/env_lookup.glsl"
 

@@ -1,4 +1,3 @@
-#version 330 core
 // Lab 06, view metal: your lab-03 blinnPhong() plus the environment reflected by your
 // reflectDirection(), weighted by ks: what a metal looks like, faked. Everything in WORLD space.
 #include "common/shading_inputs.glsl"

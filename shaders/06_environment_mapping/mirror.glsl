@@ -1,6 +1,5 @@
-#version 330 core
 // Lab 06: a perfect mirror. Each pixel shows the environment in the direction the view ray
-// bounces to, your reflectDirection(n, v), through the encoding env_lookup.glsl's uLookup picks.
+// bounces to, your reflectDirection(n, v), through the encoding the stage file's ENV_LOOKUP picks (env_lookup.glsl).
 // Everything in WORLD space.
 #include "common/shading_inputs.glsl"
 #include "06_environment_mapping/env_lookup.glsl"
