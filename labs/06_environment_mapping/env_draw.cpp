@@ -66,7 +66,6 @@ EnvDraw::EnvDraw(sandbox::App& app, const sandbox::Program& mirrorCubeByHand)
         {Use::Sky, Lookup::CubeByHand, kSky, "06_environment_mapping/sky_cube_by_hand.frag"},
         {Use::Sky, Lookup::LatLong, kSky, "06_environment_mapping/sky_latlong.frag"},
         {Use::Sky, Lookup::Cube, kSky, "06_environment_mapping/sky_cube.frag"},
-        {Use::Sky, Lookup::CubeAtLod, kSky, "06_environment_mapping/sky_cube_lod.frag"},
         {Use::Mirror, Lookup::LatLong, kWorld, "06_environment_mapping/mirror_latlong.frag"},
         {Use::Mirror, Lookup::Probe, kWorld, "06_environment_mapping/mirror_probe.frag"},
         {Use::Metal, Lookup::Cube, kWorld, "06_environment_mapping/metal_cube.frag"},
@@ -105,8 +104,11 @@ void EnvDraw::sky(const GpuEnvironment& env, Lookup lookup, const sandbox::Orbit
 
 void EnvDraw::drawObjects(Use use, const GpuEnvironment& env, Lookup lookup, const sandbox::OrbitCamera& camera,
                           const sandbox::scene::Panel& panel, const sandbox::scene::Lighting& lighting) const {
-    // A probe is singular straight ahead (its rim): the sky behind comes from the cube map.
-    sky(env, lookup == Lookup::Probe ? Lookup::Cube : lookup, camera, panel);
+    // The sky behind comes from the cube map where the objects' lookup would spoil it: a probe
+    // is singular straight ahead (its whole rim), and only the rough metal is blurred, not the
+    // world around it.
+    const bool ownSky = lookup != Lookup::Probe && lookup != Lookup::CubeAtLod;
+    sky(env, ownSky ? lookup : Lookup::Cube, camera, panel);
     const sandbox::Program& program = this->program(use, lookup);
     program.use();
     bindEnvironment(program, env);

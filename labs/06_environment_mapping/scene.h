@@ -123,8 +123,9 @@ inline constexpr int kCrossHairHalfLength = 8;  // pixels
 // --- metal: the mirror objects as metal: L = blinnPhong(...) (the student's lab-03 model,
 //     with the parameters' light and material) + ks * environment(r), the cube map (the GPU's
 //     samplerCube). Left polished: mip level 0. Right rough: the mip level kRoughLod of the
-//     cube map (a blurred environment), so the reflection blurs as on brushed metal. The torus
-//     does not reflect the sphere, nor itself: an environment map knows only the far world.
+//     cube map (a blurred environment), so the reflection blurs as on brushed metal; the sky
+//     behind both is the sharp cube map. The torus does not reflect the sphere, nor itself: an
+//     environment map knows only the far world.
 inline constexpr PanelLayout kMetalLayout{2, 1};
 inline constexpr float kRoughLod = 4.0f;
 
