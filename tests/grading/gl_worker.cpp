@@ -184,8 +184,8 @@ private:
             for (int k = 0; k < 4; ++k) cases[i].in[k] = inputs[i * 4 + k];
         std::vector<GpuTexture> textures;
         for (const TextureField& t : takeTextures(request)) {
-            GpuTexture texture{t.sampler, sandbox::Image(t.width, t.height),
-                               t.linear ? TexelFilter::Linear : TexelFilter::Nearest};
+            GpuTexture texture{t.sampler, sandbox::Image(t.width, t.height * t.layers()),
+                               t.linear ? TexelFilter::Linear : TexelFilter::Nearest, t.shape};
             std::copy(t.rgba.begin(), t.rgba.end(), texture.image.pixels.begin());
             textures.push_back(std::move(texture));
         }
@@ -494,7 +494,9 @@ std::vector<glm::vec4> evaluateInWorker(const std::vector<std::string>& includes
         {{"kind", "evaluate"}, {"includes", joinLines(includes)}, {"body", body}, {"cases", packFloats(inputs)}}};
     std::vector<TextureField> fields;
     for (const GpuTexture& t : textures)
-        fields.push_back({t.sampler, t.image.width, t.image.height, t.filter == TexelFilter::Linear,
+        fields.push_back({t.sampler, t.image.width,
+                          t.shape == TextureShape::Plane ? t.image.height : t.image.height / kCubeFaces,
+                          t.filter == TexelFilter::Linear, t.shape,
                           std::string(t.image.pixels.begin(), t.image.pixels.end())});
     putTextures(request, fields);
     const Message reply = client().request(request);

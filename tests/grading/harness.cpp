@@ -27,6 +27,7 @@
 #include "gl_worker.h"
 #include "shader/program.h"
 #include "shader/source.h"
+#include "texture/texture.h"
 #include "worker_protocol.h"
 
 namespace fs = std::filesystem;
@@ -73,13 +74,25 @@ GLuint uploadInputs(const std::vector<GpuCase>& cases, int which, int width, int
     return texture;
 }
 
-// A test texture (harness.h's GpuTexture), bound on the active unit.
-GLuint uploadTestTexture(const GpuTexture& t) {
+// The six faces of a Cube or FaceArray test texture, unstacked (harness.h).
+std::array<sandbox::Image, kCubeFaces> facesOf(const GpuTexture& t) {
+    std::array<sandbox::Image, kCubeFaces> faces;
+    const int side = t.image.width;
+    const std::size_t faceBytes = t.image.pixels.size() / kCubeFaces;
+    for (int i = 0; i < kCubeFaces; ++i) {
+        faces[size_t(i)] = sandbox::Image(side, side);
+        const auto from = t.image.pixels.begin() + std::ptrdiff_t(faceBytes * size_t(i));
+        std::copy(from, from + std::ptrdiff_t(faceBytes), faces[size_t(i)].pixels.begin());
+    }
+    return faces;
+}
+
+// A Plane test texture, bound on the active unit.
+GLuint uploadPlane(const GpuTexture& t) {
     const GLint filter = t.filter == TexelFilter::Linear ? GL_LINEAR : GL_NEAREST;
     GLuint texture = 0;
     glGenTextures(1, &texture);
     glBindTexture(GL_TEXTURE_2D, texture);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of any width
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, t.image.width, t.image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                  t.image.pixels.data());
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
@@ -88,6 +101,36 @@ GLuint uploadTestTexture(const GpuTexture& t) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);  // level 0 alone is complete
     return texture;
+}
+
+// A test texture on the GPU, of whichever shape (the others empty); deleted with it.
+struct UploadedTexture {
+    sandbox::TextureName plane;
+    sandbox::CubeMap cube;  // the framework's own classes, so faces are laid out as the lab's
+    sandbox::CubeFaceArray faces;
+};
+
+// A test texture (harness.h's GpuTexture), bound on the active unit.
+UploadedTexture uploadTestTexture(const GpuTexture& t) {
+    UploadedTexture uploaded;
+    const sandbox::TextureFilter filter =
+        t.filter == TexelFilter::Linear ? sandbox::TextureFilter::Linear : sandbox::TextureFilter::Nearest;
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of any width
+    if (t.shape == TextureShape::Cube) {
+        glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);  // as lab 06 draws; the worker's context may have any state
+        uploaded.cube = sandbox::CubeMap(facesOf(t), filter);
+    } else if (t.shape == TextureShape::FaceArray) {
+        uploaded.faces = sandbox::CubeFaceArray(facesOf(t), filter);
+    } else {
+        uploaded.plane = sandbox::TextureName(uploadPlane(t));
+    }
+    return uploaded;
+}
+
+const char* glslSamplerType(TextureShape shape) {
+    if (shape == TextureShape::Cube) return "samplerCube";
+    if (shape == TextureShape::FaceArray) return "sampler2DArray";
+    return "sampler2D";
 }
 
 // The harness shader's own names, which a test texture's would clash with or be hidden by.
@@ -104,8 +147,11 @@ void checkTextures(const std::vector<GpuTexture>& textures) {
                                  std::end(kHarnessNames);
         if (!isGlslIdentifier(t.sampler) || harnessName)
             throw std::invalid_argument("evaluateGlsl: '" + t.sampler + "' cannot name a test texture");
-        if (t.image.empty() || t.image.width > kMaxTextureSide || t.image.height > kMaxTextureSide)
+        const int layers = t.shape == TextureShape::Plane ? 1 : kCubeFaces;
+        if (t.image.empty() || t.image.width > kMaxTextureSide || t.image.height / layers > kMaxTextureSide)
             throw std::invalid_argument("evaluateGlsl: texture " + t.sampler + " is empty or too large");
+        if (layers > 1 && t.image.height != kCubeFaces * t.image.width)
+            throw std::invalid_argument("evaluateGlsl: texture " + t.sampler + " is not six square faces stacked");
         bytes += t.image.pixels.size();
         for (size_t j = 0; j < i; ++j)
             if (textures[j].sampler == t.sampler) throw std::invalid_argument("evaluateGlsl: two textures named " + t.sampler);
@@ -249,6 +295,19 @@ void useShaders(Shaders which) {
     sandbox::setShaderOverrides(overrides);
 }
 
+GpuTexture cubeTexture(const std::string& sampler, const std::array<sandbox::Image, kCubeFaces>& faces,
+                       TextureShape shape, TexelFilter filter) {
+    const int side = faces[0].width;
+    for (const sandbox::Image& face : faces)
+        if (face.width != side || face.height != side)
+            throw std::invalid_argument("cubeTexture: the faces of " + sampler + " are not square and of one size");
+    GpuTexture t{sampler, sandbox::Image(side, kCubeFaces * side), filter, shape};
+    for (int i = 0; i < kCubeFaces; ++i)
+        std::copy(faces[size_t(i)].pixels.begin(), faces[size_t(i)].pixels.end(),
+                  t.image.pixels.begin() + std::ptrdiff_t(faces[0].pixels.size() * size_t(i)));
+    return t;
+}
+
 std::vector<glm::vec4> evaluateGlsl(const std::vector<std::string>& includes, const std::string& body,
                                     const std::vector<GpuCase>& cases, const std::vector<GpuTexture>& textures) {
     checkTextures(textures);
@@ -268,7 +327,7 @@ std::vector<glm::vec4> evaluateGlslHere(const std::vector<std::string>& includes
     frag << "#version 330 core\n";
     for (const std::string& inc : includes) frag << "#include \"" << inc << "\"\n";
     frag << "uniform sampler2D uIn0, uIn1, uIn2, uIn3;\n";
-    for (const GpuTexture& t : textures) frag << "uniform sampler2D " << t.sampler << ";\n";
+    for (const GpuTexture& t : textures) frag << "uniform " << glslSamplerType(t.shape) << " " << t.sampler << ";\n";
     frag << "out vec4 result;\nvoid main() {\n"
             "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
             "    vec4 in0 = texelFetch(uIn0, p, 0), in1 = texelFetch(uIn1, p, 0);\n"
@@ -295,7 +354,7 @@ std::vector<glm::vec4> evaluateGlslHere(const std::vector<std::string>& includes
         glBindTexture(GL_TEXTURE_2D, inputs[i]);
         program.setTexture("uIn" + std::to_string(i), i);
     }
-    std::vector<GLuint> testTextures;
+    std::vector<UploadedTexture> testTextures;
     for (size_t i = 0; i < textures.size(); ++i) {
         const int unit = kInputs + int(i);
         glActiveTexture(GL_TEXTURE0 + unit);
@@ -312,7 +371,7 @@ std::vector<glm::vec4> evaluateGlslHere(const std::vector<std::string>& includes
     const sandbox::ImageF image = target.readColorFloat();
     glDeleteVertexArrays(1, &vao);
     glDeleteTextures(kInputs, inputs);
-    if (!testTextures.empty()) glDeleteTextures(GLsizei(testTextures.size()), testTextures.data());
+    testTextures.clear();
     glActiveTexture(GL_TEXTURE0);
 
     std::vector<glm::vec4> results(cases.size());

@@ -13,6 +13,7 @@
 #include "app/app.h"
 #include "image/compare.h"
 #include "image/image.h"
+#include "worker_protocol.h"
 
 namespace grading {
 
@@ -57,16 +58,27 @@ bool haveReferenceSolutions();
 struct GpuCase {
     std::array<glm::vec4, 4> in{};
 };
-// A test texture the body samples as `uniform sampler2D <sampler>` (the harness declares it):
-// an RGBA8 image of any size (row 0 is v = 0, texture/texture.h), GL_REPEAT in both directions,
-// no mipmaps, so texture() filters with `filter` at every uv and texelFetch reads the texels.
+// A test texture the body samples (the harness declares it), no mipmaps, so texture() filters
+// with `filter` and texelFetch reads the texels. By its shape:
+//   Plane      `uniform sampler2D <sampler>`: an RGBA8 image of any size (row 0 is v = 0,
+//              texture/texture.h), GL_REPEAT in both directions.
+//   Cube       `uniform samplerCube <sampler>`: sandbox::CubeMap of six square faces
+//              (texture.h's face convention), seamless filtering as lab 06 enables it.
+//   FaceArray  `uniform sampler2DArray <sampler>`: the same faces as sandbox::CubeFaceArray
+//              (layer i is face i, texel for texel as the cube map stores it).
+// For Cube and FaceArray `image` holds the six faces in GL order one above the other (face i
+// in rows i N .. (i + 1) N - 1, N = its width): cubeTexture() stacks them.
 // At most worker_protocol.h's kMaxTextures, each at most kMaxTextureSide texels a side.
 enum class TexelFilter { Nearest, Linear };
 struct GpuTexture {
     std::string sampler;  // a GLSL identifier other than uIn0..uIn3, e.g. "uImage"
     sandbox::Image image;
     TexelFilter filter = TexelFilter::Nearest;
+    TextureShape shape = TextureShape::Plane;
 };
+// A Cube or FaceArray texture of six square faces of one size (GL order +X, -X, +Y, -Y, +Z, -Z).
+GpuTexture cubeTexture(const std::string& sampler, const std::array<sandbox::Image, kCubeFaces>& faces,
+                       TextureShape shape, TexelFilter filter = TexelFilter::Nearest);
 
 // Compiles a harness fragment shader that #includes `includes` (root-relative, e.g.
 // "01_diffuse/diffuse.glsl") with the current useShaders() choice and runs `body` once per

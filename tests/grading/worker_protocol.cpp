@@ -13,6 +13,8 @@ constexpr const char* kTexturesField = "textures";
 constexpr const char* kTexelsField = "texels";
 constexpr const char* kNearestWord = "nearest";
 constexpr const char* kLinearWord = "linear";
+constexpr const char* kCubeWord = "cube";       // a samplerCube
+constexpr const char* kFaceArrayWord = "faces"; // a sampler2DArray of the six faces
 constexpr std::size_t kMaxIdentifierBytes = 64;
 constexpr std::size_t kBytesPerTexel = 4;  // RGBA8
 }  // namespace
@@ -109,7 +111,10 @@ void putTextures(Message& message, const std::vector<TextureField>& textures) {
     std::string lines, texels;
     for (const TextureField& t : textures) {
         lines += t.sampler + " " + std::to_string(t.width) + " " + std::to_string(t.height) + " " +
-                 (t.linear ? kLinearWord : kNearestWord) + "\n";
+                 (t.linear ? kLinearWord : kNearestWord);
+        if (t.shape == TextureShape::Cube) lines += std::string(" ") + kCubeWord;
+        if (t.shape == TextureShape::FaceArray) lines += std::string(" ") + kFaceArrayWord;
+        lines += "\n";
         texels += t.rgba;
     }
     message.fields[kTexturesField] = lines;
@@ -126,9 +131,12 @@ std::vector<TextureField> takeTextures(const Message& message) {
     for (const std::string& line : lines) {
         std::istringstream in(line);
         TextureField t;
-        std::string width, height, filter, extra;
-        if (!(in >> t.sampler >> width >> height >> filter) || (in >> extra))
+        std::string width, height, filter, shape, extra;
+        if (!(in >> t.sampler >> width >> height >> filter) || ((in >> shape) && (in >> extra)))
             throw ProtocolError("a malformed texture line: " + line.substr(0, 40));
+        if (shape == kCubeWord) t.shape = TextureShape::Cube;
+        else if (shape == kFaceArrayWord) t.shape = TextureShape::FaceArray;
+        else if (!shape.empty()) throw ProtocolError("a texture of an unknown shape: " + line.substr(0, 40));
         if (!isGlslIdentifier(t.sampler)) throw ProtocolError("a texture's sampler is not a GLSL name: " + t.sampler.substr(0, 40));
         t.width = parseCount(width, "width");
         t.height = parseCount(height, "height");
@@ -137,7 +145,9 @@ std::vector<TextureField> takeTextures(const Message& message) {
         if (filter != kNearestWord && filter != kLinearWord)
             throw ProtocolError("texture " + t.sampler + ": an unknown filter '" + filter.substr(0, 20) + "'");
         t.linear = filter == kLinearWord;
-        const std::size_t bytes = std::size_t(t.width) * std::size_t(t.height) * kBytesPerTexel;
+        if (t.shape != TextureShape::Plane && t.width != t.height)
+            throw ProtocolError("texture " + t.sampler + ": cube faces must be square");
+        const std::size_t bytes = std::size_t(t.width) * std::size_t(t.height) * kBytesPerTexel * std::size_t(t.layers());
         if (texels.size() - used < bytes) throw ProtocolError("texture " + t.sampler + ": fewer texels than its size");
         t.rgba = texels.substr(used, bytes);
         used += bytes;

@@ -49,22 +49,29 @@ std::string packFloats(const std::vector<glm::vec4>& values);
 std::vector<glm::vec4> unpackFloats(const std::string& bytes);  // ProtocolError unless whole vec4s
 int parseCount(const std::string& field, const std::string& name);  // a non-negative int, or ProtocolError
 
-// A test texture that a GLSL body samples (harness.h's GpuTexture) as a request carries it.
+// A test texture that a GLSL body samples (harness.h's GpuTexture) as a request carries it:
+// a 2D image, or six square faces for a cube map or a 2D array of the faces.
+enum class TextureShape { Plane, Cube, FaceArray };
+inline constexpr int kCubeFaces = 6;
 struct TextureField {
-    std::string sampler;  // the uniform sampler2D the body names: a GLSL identifier
-    int width = 0, height = 0;
-    bool linear = false;  // GL_LINEAR, else GL_NEAREST; never mipmaps, always GL_REPEAT
-    std::string rgba;     // width * height RGBA8 texels, row 0 (v = 0) first
+    std::string sampler;  // the uniform the body names: a GLSL identifier
+    int width = 0, height = 0;  // of one layer (a face: width == height)
+    bool linear = false;  // GL_LINEAR, else GL_NEAREST; never mipmaps
+    TextureShape shape = TextureShape::Plane;
+    std::string rgba;     // layers() layers of width * height RGBA8 texels, each row 0 first
+    int layers() const { return shape == TextureShape::Plane ? 1 : kCubeFaces; }
     bool operator==(const TextureField& o) const {
-        return sampler == o.sampler && width == o.width && height == o.height && linear == o.linear && rgba == o.rgba;
+        return sampler == o.sampler && width == o.width && height == o.height && linear == o.linear &&
+               shape == o.shape && rgba == o.rgba;
     }
 };
 inline constexpr std::size_t kMaxTextures = 8;
 inline constexpr int kMaxTextureSide = 4096;
-// Two fields: "textures", a line "sampler width height nearest|linear" per texture, and
-// "texels", their bytes one after the other. takeTextures gives none when both are absent,
-// and a ProtocolError for anything malformed (a name that is not an identifier, a size out of
-// 1..kMaxTextureSide, bytes that do not add up, more than kMaxTextures).
+// Two fields: "textures", a line "sampler width height nearest|linear [cube|faces]" per
+// texture (no fifth word: a 2D texture), and "texels", their bytes one after the other.
+// takeTextures gives none when both are absent, and a ProtocolError for anything malformed (a
+// name that is not an identifier, a size out of 1..kMaxTextureSide, faces that are not square,
+// bytes that do not add up, more than kMaxTextures).
 void putTextures(Message& message, const std::vector<TextureField>& textures);
 std::vector<TextureField> takeTextures(const Message& message);
 bool isGlslIdentifier(const std::string& name);

@@ -50,10 +50,12 @@ TEST(WorkerProtocol, CountsAndFloats) {
 // included, and a request whose textures do not add up is refused, not read past its end.
 namespace {
 constexpr std::size_t kRgba = 4;  // bytes per RGBA8 texel
-TextureField texture(const std::string& sampler, int width, int height, bool linear) {
-    std::string rgba(std::size_t(width) * std::size_t(height) * kRgba, '\0');
-    for (std::size_t i = 0; i < rgba.size(); ++i) rgba[i] = char(i * 7 + width);  // not all alike
-    return {sampler, width, height, linear, rgba};
+TextureField texture(const std::string& sampler, int width, int height, bool linear,
+                     TextureShape shape = TextureShape::Plane) {
+    TextureField t{sampler, width, height, linear, shape, ""};
+    t.rgba.resize(std::size_t(width) * std::size_t(height) * kRgba * std::size_t(t.layers()));
+    for (std::size_t i = 0; i < t.rgba.size(); ++i) t.rgba[i] = char(i * 7 + width);  // not all alike
+    return t;
 }
 Message through(const Message& m) {
     const std::string bytes = encode(m);
@@ -65,12 +67,14 @@ Message through(const Message& m) {
 
 TEST(WorkerProtocol, TexturesRoundTrip) {
     const std::vector<TextureField> sent = {texture("uImage", 5, 3, false), texture("uOther_2", 7, 9, true),
-                                            texture("u1", 1, 1, true)};
+                                            texture("u1", 1, 1, true), texture("uCube", 3, 3, false, TextureShape::Cube),
+                                            texture("uFaces", 2, 2, true, TextureShape::FaceArray)};
     Message m{{{"kind", "evaluate"}}};
     putTextures(m, sent);
     const std::vector<TextureField> got = takeTextures(through(m));
     ASSERT_EQ(got.size(), sent.size());
     for (std::size_t i = 0; i < sent.size(); ++i) EXPECT_TRUE(got[i] == sent[i]) << sent[i].sampler;
+    EXPECT_EQ(got[3].rgba.size(), 6 * 3 * 3 * kRgba);  // a cube's six faces, all of them
     EXPECT_TRUE(takeTextures(through(Message{{{"kind", "evaluate"}}})).empty());  // none: an older request
 }
 
@@ -79,7 +83,10 @@ TEST(WorkerProtocol, MalformedTexturesAreAnError) {
         return Message{{{"textures", lines}, {"texels", std::string(texels, 'x')}}};
     };
     const std::size_t five_by_three = 5 * 3 * kRgba;
-    EXPECT_EQ(takeTextures(withTextures("uImage 5 3 nearest\n", five_by_three)).size(), 1u);  // the well-formed one
+    EXPECT_EQ(takeTextures(withTextures("uImage 5 3 nearest\n", five_by_three)).size(), 1u);  // the well-formed ones
+    EXPECT_EQ(takeTextures(withTextures("uCube 3 3 nearest cube\n", 6 * 3 * 3 * kRgba)).at(0).shape, TextureShape::Cube);
+    EXPECT_EQ(takeTextures(withTextures("uF 3 3 linear faces\n", 6 * 3 * 3 * kRgba)).at(0).shape,
+              TextureShape::FaceArray);
     for (const Message& bad : {
              withTextures("uImage 5 3 nearest\n", five_by_three - 1),      // too few texels
              withTextures("uImage 5 3 nearest\n", five_by_three + 1),      // too many
@@ -94,6 +101,12 @@ TEST(WorkerProtocol, MalformedTexturesAreAnError) {
              withTextures("uImage 5 3 nearest x\n", five_by_three),        // one too many
              withTextures("uImage 5 3 nearest\nuImage 5 3 nearest\n", 2 * five_by_three),  // one name twice
              Message{{{"textures", "uImage 5 3 nearest\n"}}},               // no texels field
+             withTextures("uCube 3 3 nearest cube\n", 3 * 3 * kRgba),       // one face, not six
+             withTextures("uCube 3 3 nearest cube\n", 6 * 3 * 3 * kRgba + 1),  // more than six
+             withTextures("uCube 3 2 nearest cube\n", 6 * 3 * 2 * kRgba),   // faces not square
+             withTextures("uCube 3 2 nearest faces\n", 6 * 3 * 2 * kRgba),  // ... nor a face array's
+             withTextures("uCube 3 3 nearest sphere\n", 6 * 3 * 3 * kRgba), // a shape the harness has not
+             withTextures("uCube 3 3 nearest cube x\n", 6 * 3 * 3 * kRgba), // one too many
          })
         EXPECT_THROW(takeTextures(bad), ProtocolError) << (bad.has("textures") ? bad.at("textures") : "");
     std::string many;
