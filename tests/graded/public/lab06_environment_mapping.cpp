@@ -242,8 +242,10 @@ GRADED_TEST(Lab06, FacesViewMatchesGl, 4) {
     // The room seen from inside: your cubeLookup (left) and GL's samplerCube (right) on the same
     // faces. They sample differently only along the faces' edges (GL filters across them, seamless;
     // the face array clamps at each layer's edge) and where GL's mip levels blur.
+    // The room's faces are flat colours with small labels: GL's edges and mips differ at ~1 % of the
+    // pixels, a face turned or mirrored (its label elsewhere) at 3 % or more.
     constexpr int kLevels = 24;
-    constexpr float kAllowedShare = 0.05f;
+    constexpr float kAllowedShare = 0.02f;
     const sandbox::Image image = studentView("faces");
     const auto panel = [&](int i) { return sandbox::scene::panelAt(em::kFacesLayout, image.width, image.height, i); };
     const sandbox::scene::Panel yours = panel(0), gl = panel(1);
