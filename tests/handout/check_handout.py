@@ -171,6 +171,18 @@ def main():
                     os.path.join(handout, "labs", "05_texture_mapping"))
         sandbox(handout, "check", "5")
         check_score(handout, "05_texture_mapping", want_full=True)
+        # Lab 06 against the shipped reference images: its starter GLSL fails; correct GLSL (and
+        # its C++ cube faces) passes.
+        shutil.copy(os.path.join(args.root, "shaders", "06_environment_mapping", "environment.glsl"),
+                    os.path.join(handout, "shaders", "06_environment_mapping"))
+        sandbox(handout, "check", "6")
+        check_score(handout, "06_environment_mapping", want_full=False)
+        shutil.copytree(os.path.join(args.root, "shaders", "solutions", "06_environment_mapping"),
+                        os.path.join(handout, "shaders", "06_environment_mapping"), dirs_exist_ok=True)
+        shutil.copy(os.path.join(args.root, "labs", "solutions", "06_environment_mapping", "cube_from_latlong.cpp"),
+                    os.path.join(handout, "labs", "06_environment_mapping"))
+        sandbox(handout, "check", "6")
+        check_score(handout, "06_environment_mapping", want_full=True)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     print(f"{len(failures)} failed" if failures else "handout checks passed")
