@@ -111,6 +111,21 @@ def check_score(handout, lab, want_full):
         fail(f"the starter of {lab} gets full marks in the handout's check")
 
 
+def starter_then_correct(root, handout, lab, starters, solution_cpp):
+    """The handout's check of `lab` fails with `starters` (root-relative files) put back, and
+    passes with the lab's reference GLSL and its C++ files `solution_cpp` (of labs/solutions/)."""
+    for rel in starters:
+        shutil.copy(os.path.join(root, rel), os.path.join(handout, rel))
+    sandbox(handout, "check", lab[:2])
+    check_score(handout, lab, want_full=False)
+    shutil.copytree(os.path.join(root, "shaders", "solutions", lab), os.path.join(handout, "shaders", lab),
+                    dirs_exist_ok=True)
+    for name in solution_cpp:
+        shutil.copy(os.path.join(root, "labs", "solutions", lab, name), os.path.join(handout, "labs", lab))
+    sandbox(handout, "check", lab[:2])
+    check_score(handout, lab, want_full=True)
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--root", required=True)
@@ -154,35 +169,14 @@ def main():
         for lab in ("01_diffuse", "02_specular", "03_ambient"):
             sandbox(handout, "check", lab[:2])
             check_score(handout, lab, want_full=True)
-        starter = os.path.join(args.root, "shaders", "04_shading_frequency", "flat_shading.glsl")
-        shutil.copy(starter, os.path.join(handout, "shaders", "04_shading_frequency"))
-        sandbox(handout, "check", "4")
-        check_score(handout, "04_shading_frequency", want_full=False)
-        shutil.copytree(os.path.join(args.root, "shaders", "solutions", "04_shading_frequency"),
-                        os.path.join(handout, "shaders", "04_shading_frequency"), dirs_exist_ok=True)
-        shutil.copy(os.path.join(args.root, "labs", "solutions", "04_shading_frequency", "vertex_normals.cpp"),
-                    os.path.join(handout, "labs", "04_shading_frequency"))
-        sandbox(handout, "check", "4")
-        check_score(handout, "04_shading_frequency", want_full=True)
+        starter_then_correct(args.root, handout, "04_shading_frequency", ["shaders/04_shading_frequency/flat_shading.glsl"],
+                             ["vertex_normals.cpp"])
         # Lab 05's C++ (barycentric.cpp), with its GLSL correct: the starter fails, the correct file passes.
-        sandbox(handout, "check", "5")
-        check_score(handout, "05_texture_mapping", want_full=False)
-        shutil.copy(os.path.join(args.root, "labs", "solutions", "05_texture_mapping", "barycentric.cpp"),
-                    os.path.join(handout, "labs", "05_texture_mapping"))
-        sandbox(handout, "check", "5")
-        check_score(handout, "05_texture_mapping", want_full=True)
+        starter_then_correct(args.root, handout, "05_texture_mapping", [], ["barycentric.cpp"])
         # Lab 06 against the shipped reference images: its starter GLSL fails; correct GLSL (and
         # its C++ cube faces) passes.
-        shutil.copy(os.path.join(args.root, "shaders", "06_environment_mapping", "environment.glsl"),
-                    os.path.join(handout, "shaders", "06_environment_mapping"))
-        sandbox(handout, "check", "6")
-        check_score(handout, "06_environment_mapping", want_full=False)
-        shutil.copytree(os.path.join(args.root, "shaders", "solutions", "06_environment_mapping"),
-                        os.path.join(handout, "shaders", "06_environment_mapping"), dirs_exist_ok=True)
-        shutil.copy(os.path.join(args.root, "labs", "solutions", "06_environment_mapping", "cube_from_latlong.cpp"),
-                    os.path.join(handout, "labs", "06_environment_mapping"))
-        sandbox(handout, "check", "6")
-        check_score(handout, "06_environment_mapping", want_full=True)
+        starter_then_correct(args.root, handout, "06_environment_mapping", ["shaders/06_environment_mapping/environment.glsl"],
+                             ["cube_from_latlong.cpp"])
     finally:
         shutil.rmtree(work, ignore_errors=True)
     print(f"{len(failures)} failed" if failures else "handout checks passed")
