@@ -36,13 +36,13 @@ const std::string kFile = em::kEnvironmentFile;
 
 std::string likelyLine(const std::string& likely) { return likely.empty() ? "" : "\nLikely mistake: " + likely; }
 
-// A uv result: a NaN or Inf, or off by more than `tolerance` from `want` (u compared around the
-// circle when `wrapU`: 0 and 1 are the same meridian).
-bool uvOff(const glm::vec4& got, glm::vec2 want, float tolerance, bool wrapU) {
-    if (!finite(got)) return true;
+// How far a uv result is from `want` (u around the circle when `wrapU`: 0 and 1 are the same
+// meridian; u not at all when `anyU`, a pole); Inf for a NaN or Inf.
+float uvError(const glm::vec4& got, glm::vec2 want, bool wrapU, bool anyU = false) {
+    if (!finite(got)) return INFINITY;
     float du = std::abs(got.x - want.x);
     if (wrapU) du = std::min(du, std::abs(1.0f - du));
-    return !(du <= tolerance && std::abs(got.y - want.y) <= tolerance);
+    return std::max(anyU ? 0.0f : du, std::abs(got.y - want.y));
 }
 
 // A view against the reference, both rendered as lab06_inputs.h says.
@@ -141,16 +141,17 @@ GRADED_TEST(Lab06, LatLongUvGoesBack, 5) {
     const auto got = graded::runStudent({kFile}, "result = vec4(latLongUv(in0.xyz), 0.0, 0.0);", cases);
     int wrong = 0;
     size_t shown = 0;
+    float worst = 0.0f;
     for (size_t i = 0; i < cases.size(); ++i) {
-        const bool anyU = want[i].x < 0.0f;
-        const bool off = anyU ? !finite(got[i]) || std::abs(got[i].y - want[i].y) > kTolerance
-                              : uvOff(got[i], want[i], kTolerance, true);
-        if (off && wrong++ == 0) shown = i;
+        const float off = uvError(got[i], want[i], true, want[i].x < 0.0f);
+        if (off <= kTolerance) continue;
+        ++wrong;
+        if (off > worst) shown = i, worst = off;  // the worst first, a NaN (Inf) first of all
     }
     if (wrong == 0) return;
     const bool anyU = want[shown].x < 0.0f;
     ADD_FAILURE() << "球面环境贴图 The lat-long map: latLongUv(d) is wrong for " << wrong << " of " << cases.size()
-                  << " directions. For example d = " << str(directionOf(cases[shown])) << ": expected (u, v) = ("
+                  << " directions. The most at d = " << str(directionOf(cases[shown])) << ": expected (u, v) = ("
                   << (anyU ? std::string("any u") : str(want[shown].x)) << ", " << str(want[shown].y) << "), yours ("
                   << str(got[shown].x) << ", " << str(got[shown].y) << ")."
                   << likelyLine(diagnosis(GlslSeen{cases, got}))
@@ -186,15 +187,17 @@ GRADED_TEST(Lab06, MirrorBallUvGoesBack, 5) {
     const auto got = graded::runStudent({kFile}, "result = vec4(mirrorBallUv(in0.xyz), 0.0, 0.0);", cases);
     int wrong = 0;
     size_t shown = 0;
+    float worst = 0.0f;
     for (size_t i = 0; i < cases.size(); ++i) {
-        const bool off = i == behind ? !finite(got[i]) ||
-                                           std::abs(glm::length(2.0f * glm::vec2(got[i]) - 1.0f) - 1.0f) > kRimTolerance
-                                     : uvOff(got[i], want[i], kTolerance, false);
-        if (off && wrong++ == 0) shown = i;
+        const bool rimOff = !finite(got[i]) || std::abs(glm::length(2.0f * glm::vec2(got[i]) - 1.0f) - 1.0f) > kRimTolerance;
+        const float off = i == behind ? (rimOff ? INFINITY : 0.0f) : uvError(got[i], want[i], false);
+        if (off <= kTolerance) continue;
+        ++wrong;
+        if (off > worst) shown = i, worst = off;  // the worst first, a NaN (Inf) first of all
     }
     if (wrong == 0) return;
     ADD_FAILURE() << "The mirror-ball probe: mirrorBallUv(r) is wrong for " << wrong << " of " << cases.size()
-                  << " directions. For example r = " << str(directionOf(cases[shown])) << ": expected (s, t) = "
+                  << " directions. The most at r = " << str(directionOf(cases[shown])) << ": expected (s, t) = "
                   << (shown == behind ? std::string("a point of the rim, e.g. (0.5, 1), not NaN")
                                       : "(" + str(want[shown].x) + ", " + str(want[shown].y) + ")")
                   << ", yours (" << str(got[shown].x) << ", " << str(got[shown].y) << ")."
@@ -234,8 +237,9 @@ GRADED_TEST(Lab06, MirrorSphereCentreSeesCamera, 3) {
     ADD_FAILURE() << "A mirror sphere's point facing the camera reflects the view ray straight back (n = v, so r = v): "
                      "its pixel must show the environment in the direction from the sphere towards the camera, "
                   << str(back) << ", which is " << graded::str(want) << " (within " << kLevels << "/255). It does not:"
-                  << failures << "\nr = 2 (n . v) n - v points away from the surface, back to the viewer here; "
-                                 "reflect(v, n) gives -r, the environment behind the sphere.";
+                  << failures << "\nIn every view: reflectDirection (r = 2 (n . v) n - v points away from the surface, "
+                                 "back to the viewer here; reflect(v, n) gives -r, the environment behind the sphere). "
+                                 "In one view only: its lookup (cubeLookup, latLongUv or mirrorBallUv).";
 }
 
 GRADED_TEST(Lab06, FacesViewMatchesGl, 4) {
