@@ -120,7 +120,7 @@ LabInputs::LabInputs(const sandbox::Params& params)
       modelTexture(params.getString(kTextureParam).empty()
                        ? checkerTexture()
                        : sandbox::Texture2D::fromFile(resolve(params.getString(kTextureParam)))),
-      magnified(sandbox::makeChecker(kMagnifiedSize, kMagnifiedSize, kMagnifiedLight, kMagnifiedDark),
+      magnified(makeMagnifiedGlyph(),
                 {sandbox::TextureWrap::Repeat, sandbox::TextureFilter::Nearest}),
       fineChecker(sandbox::makeChecker(kFineCheckerSize, kFineCheckerSquares, kCheckerLight, kCheckerDark)),
       mipColours(sandbox::Texture2D::fromMipLevels(sandbox::makeMipLevelColours(kMipLevelsSize))),

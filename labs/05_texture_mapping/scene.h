@@ -11,9 +11,11 @@
 // sandbox::scene::kLens) with sandbox::scene::fittedProjection; panels in reading order from
 // the top left (scene/panels.h).
 #include <array>
+#include <cstdint>
 
 #include <glm/glm.hpp>
 
+#include "image/image.h"
 #include "scene/panels.h"
 #include "scene/sphere_scene.h"
 
@@ -103,7 +105,9 @@ inline glm::vec2 floorUv(const glm::vec3& p) {
 }
 
 // --- filtering (纹理放大 magnification and 缩小 minification), a 3 x 2 grid.
-//     Top row, magnified: kMagnifiedTexture (an 8 x 8 checker of single texels) on a square
+//     Top row, magnified: makeMagnifiedGlyph() (8 x 8 texels: the letter F of kGlyphRows in
+//     kGlyphColour over a ramp, red growing with x, blue with y; no symmetry, so a flip or a
+//     swapped weight shows) on a square
 //     filling the panel: GL_NEAREST | bilinear() by hand (the student's) | GL_LINEAR.
 //     Bottom row, minified: the perspective view's floor with a fine checkerboard
 //     (kFineCheckerSize texels, kFineCheckerSquares squares, repeated kFineFloorTiles times):
@@ -112,8 +116,30 @@ inline glm::vec2 floorUv(const glm::vec3& p) {
 //     colour (makeMipLevelColours): which level is sampled where.
 inline constexpr PanelLayout kFilteringLayout{3, 2};
 inline constexpr int kMagnifiedSize = 8;
-inline constexpr glm::u8vec4 kMagnifiedLight{240, 200, 60, 255};
-inline constexpr glm::u8vec4 kMagnifiedDark{40, 60, 150, 255};
+// Top row first, as it reads; '#' is the glyph.
+inline constexpr std::array<const char*, kMagnifiedSize> kGlyphRows = {{
+    "........",
+    ".#####..",
+    ".#......",
+    ".####...",
+    ".#......",
+    ".#......",
+    ".#......",
+    "........",
+}};
+inline constexpr glm::u8vec4 kGlyphColour{250, 235, 90, 255};
+inline constexpr int kRampLow = 40, kRampHigh = 200;  // the ramp's channel values at the edges
+inline sandbox::Image makeMagnifiedGlyph() {
+    sandbox::Image image(kMagnifiedSize, kMagnifiedSize);
+    const int last = kMagnifiedSize - 1;
+    for (int y = 0; y < kMagnifiedSize; ++y)
+        for (int x = 0; x < kMagnifiedSize; ++x) {
+            const bool glyph = kGlyphRows[size_t(last - y)][x] == '#';  // Image row 0 is the bottom
+            const auto ramp = [&](int i) { return std::uint8_t(kRampLow + (kRampHigh - kRampLow) * i / last); };
+            image.set(x, y, glyph ? kGlyphColour : glm::u8vec4(ramp(x), 70, ramp(y), 255));
+        }
+    return image;
+}
 inline constexpr int kFineCheckerSize = 256;
 inline constexpr int kFineCheckerSquares = 16;
 inline constexpr float kFineFloorTiles = 8.0f;  // along x; along z in proportion (square squares)
