@@ -86,8 +86,8 @@ GRADED_TEST(Lab06, MajorAxisIsTheFace, 5) {
         const int f = queries[i].face, axis = f / 2;
         const float major = glm::dot(d, kFaceAxes[f]);  // the face's component, signed
         bool right = finite(d) && major > 0.0f;
-        for (int other = 0; other < 3; ++other)
-            if (other != axis) right = right && major > std::abs(d[other]);
+        for (int component = 0; component < 3; ++component)  // the other two are smaller
+            if (component != axis) right = right && major > std::abs(d[component]);
         if (!right && wrong++ == 0) shown = int(i);
     }
     if (!wrong) return;
