@@ -85,9 +85,20 @@ if(NOT grader_glm_includes)
 endif()
 list(REMOVE_ITEM grader_glm_includes ${CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES})
 list(JOIN grader_glm_includes "|" grader_glm_includes)  # a ';' would split the definition
+# The probes, and the framework files they link, compiled once here: at grading time only the
+# student's file is compiled, and linked with these objects (grading/student_cpp.cpp). Each
+# probe includes its lab's header, so every lab folder is on the include path.
+file(GLOB probe_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/graded/probes/*.cpp")
+add_library(grading_probes OBJECT ${probe_sources} "${CMAKE_SOURCE_DIR}/common/texture/conventions.cpp")
+file(GLOB probe_lab_dirs LIST_DIRECTORIES true "${CMAKE_SOURCE_DIR}/labs/[0-9][0-9]_*")
+target_include_directories(grading_probes PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/graded/probes"
+                                                  "${CMAKE_SOURCE_DIR}/common" ${probe_lab_dirs})
+target_link_libraries(grading_probes PRIVATE glm::glm)
+add_dependencies(grader grading_probes)
 target_compile_definitions(grader PRIVATE
   SANDBOX_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
-  SANDBOX_GLM_INCLUDE_DIRS="${grader_glm_includes}")
+  SANDBOX_GLM_INCLUDE_DIRS="${grader_glm_includes}"
+  SANDBOX_PROBE_OBJECTS="$<JOIN:$<TARGET_OBJECTS:grading_probes>,|>")
 target_link_libraries(grader PRIVATE grading_engine)
 # Both render every lab in-process: the grader the reference, the worker the student's.
 foreach(lab IN LISTS lab_targets)

@@ -50,7 +50,7 @@ constexpr std::size_t kMaxOutputFileBytes = std::size_t(64) << 20;
 constexpr const char* kFrameworkRoot = "common";
 constexpr const char* kFrameworkFolder = "framework";
 
-// Directories joined with kListSeparator by tests/CMakeLists.txt.
+// Lists (directories, object files) joined with kListSeparator by tests/CMakeLists.txt.
 constexpr char kListSeparator = '|';
 
 std::vector<std::string> splitList(const std::string& list) {
@@ -175,6 +175,20 @@ void copyBuildInputs(const StudentProgram& program, const StudentFile& file, con
     }
 }
 
+// The object file the build made of our source `source` (its name: <file>.o), copied into the
+// build folder `dir`, or `source` itself when the build made none: compiling only the
+// student's file saves about half a second per source at grading time.
+std::string prebuiltOrSource(const std::string& source, const std::string& dir) {
+    const std::string objectName = fs::path(source).filename().string() + ".o";
+    for (const std::string& object : splitList(SANDBOX_PROBE_OBJECTS)) {
+        if (fs::path(object).filename() != objectName || !fs::is_regular_file(object)) continue;
+        const std::string copy = dir + "/probe/" + objectName;
+        fs::copy_file(object, copy, fs::copy_options::overwrite_existing);
+        return copy;
+    }
+    return source;
+}
+
 // Programs that timed out, and the test they did it in.
 std::map<std::string, std::string>& timedOutPrograms() {
     static std::map<std::string, std::string> programs;
@@ -237,11 +251,13 @@ const StudentBuild& compileStudentProgram(const StudentProgram& program) {
     std::vector<std::string> args = {SANDBOX_CXX_COMPILER, kStandard, kOptimisation, "-I" + dir + "/lab",
                                      "-I" + frameworkDir};
     for (const std::string& include : splitList(SANDBOX_GLM_INCLUDE_DIRS)) args.insert(args.end(), {"-isystem", include});
-    args.insert(args.end(), {dir + "/probe/" + fs::path(program.probe).filename().string(),
-                             dir + "/lab/" + program.studentFile});
+    args.push_back(dir + "/lab/" + program.studentFile);
+    // Our own sources (the probe, framework files) as the build compiled them, where it did.
+    std::vector<std::string> ours = {dir + "/probe/" + fs::path(program.probe).filename().string()};
     for (const std::string& framework : program.framework)
         if (fs::path(framework).extension() == ".cpp")
-            args.push_back((fs::path(frameworkDir) / fs::path(framework).lexically_relative(kFrameworkRoot)).string());
+            ours.push_back((fs::path(frameworkDir) / fs::path(framework).lexically_relative(kFrameworkRoot)).string());
+    for (const std::string& source : ours) args.push_back(prebuiltOrSource(source, dir));
     args.insert(args.end(), {"-o", executable});
     sandbox::ProcessOptions options;
     options.timeoutSeconds = kCompileSeconds;
