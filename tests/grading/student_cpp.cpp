@@ -50,6 +50,9 @@ constexpr std::size_t kMaxOutputFileBytes = std::size_t(64) << 20;
 constexpr const char* kFrameworkRoot = "common";
 constexpr const char* kFrameworkFolder = "framework";
 
+// How many more times a probe run whose jail seems not to have started is tried.
+constexpr int kJailRetries = 2;
+
 // Lists (directories, object files) joined with kListSeparator by tests/CMakeLists.txt.
 constexpr char kListSeparator = '|';
 
@@ -304,7 +307,14 @@ StudentRun runStudentProgram(const StudentBuild& build, const std::string& input
     Jail j = studentJail(dir, options.timeoutSeconds, kProgramMemoryBytes, kProgramFileBytes);
     j.readOnly = {fs::path(build.executable).parent_path().string()};
     const Jailed jailed = jail({build.executable, inputPath, outputPath}, j, options);
-    const sandbox::ProcessResult result = sandbox::runProcess(jailed.argv, jailed.options);
+    sandbox::ProcessResult result = sandbox::runProcess(jailed.argv, jailed.options);
+    // Exit code 1 with no output: the jail itself may have failed to start under load (seen
+    // in a fresh clone's CI run, cause not yet known); the probe is deterministic, so run it
+    // once more before blaming the student.
+    for (int retry = 0; retry < kJailRetries && result.exited && result.exitCode == 1 &&
+                        readOutputFile(outputPath).empty();
+         ++retry)
+        result = sandbox::runProcess(jailed.argv, jailed.options);
     std::string output = readOutputFile(outputPath);
     std::error_code ignored;
     fs::remove_all(dir, ignored);
@@ -329,6 +339,9 @@ StudentRun runStudentProgram(const StudentBuild& build, const std::string& input
                                " could not read its input (a bug of the grader)");
     } else if (result.exitCode != 0) {
         run.failure = "stopped the program (exit code " + std::to_string(result.exitCode) + ")";
+        // The probe sends the student's own printing to /dev/null: what is left is the jail's.
+        if (const std::string said = result.err.substr(0, result.err.find('\n')); !said.empty())
+            run.failure += " [" + said + "]";
     } else if (!ended) {
         run.failure = "stopped the program before returning";
     } else {
