@@ -42,7 +42,10 @@ constexpr std::uint64_t kCompileFileBytes = 512 * kMiB;
 constexpr std::uint64_t kProgramFileBytes = 64 * kMiB;
 // Above the probe's own limit (probe_main.h), which turns a runaway allocation into bad_alloc.
 constexpr std::uint64_t kProgramMemoryBytes = 6144 * kMiB;
-constexpr std::uint64_t kStudentProcesses = 64;
+// RLIMIT_NPROC counts every process of the jail's user on the machine, including jails of this
+// grader that have ended but are not yet reaped: at 64, a fresh clone's CI saw "bwrap: Can't fork
+// for pid 1" late in a lab with many probe runs. Still a bound on a fork bomb.
+constexpr std::uint64_t kStudentProcesses = 256;
 // The probe's answer for the largest meshes is a few MiB; more is not an answer.
 constexpr std::size_t kMaxOutputFileBytes = std::size_t(64) << 20;
 
