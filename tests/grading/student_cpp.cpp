@@ -311,9 +311,9 @@ StudentRun runStudentProgram(const StudentBuild& build, const std::string& input
     j.readOnly = {fs::path(build.executable).parent_path().string()};
     const Jailed jailed = jail({build.executable, inputPath, outputPath}, j, options);
     sandbox::ProcessResult result = sandbox::runProcess(jailed.argv, jailed.options);
-    // Exit code 1 with no output: the jail itself may have failed to start under load (seen
-    // in a fresh clone's CI run, cause not yet known); the probe is deterministic, so run it
-    // once more before blaming the student.
+    // Exit code 1 with no output: the jail itself may have failed to start (bwrap could not
+    // fork at the process limit, kStudentProcesses); the probe is deterministic, so run it
+    // again before blaming the student.
     for (int retry = 0; retry < kJailRetries && result.exited && result.exitCode == 1 &&
                         readOutputFile(outputPath).empty();
          ++retry)
