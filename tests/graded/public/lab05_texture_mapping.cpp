@@ -281,7 +281,7 @@ GRADED_TEST(Lab05, ImagePerspective, 2) {
                                               "uv (right)");
 }
 GRADED_TEST(Lab05, ImageFiltering, 2) {
-    expectViewMatchesReference("filtering", "a magnified 8 x 8 checker: GL_NEAREST | your bilinear() | GL_LINEAR; a "
+    expectViewMatchesReference("filtering", "a magnified 8 x 8 letter F: GL_NEAREST | your bilinear() | GL_LINEAR; a "
                                             "minified floor without and with mipmaps, and which mip level is sampled");
 }
 GRADED_TEST(Lab05, ImageBake, 2) {
