@@ -90,12 +90,15 @@ void GpuMesh::release() {
     vertexCount_ = 0;
 }
 
-void GpuMesh::drawPoints() const {
+void GpuMesh::drawVertices(GLenum mode) const {
     if (vertexCount_ == 0) return;
     glBindVertexArray(vertexArray_);
-    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(vertexCount_));
+    glDrawArrays(mode, 0, static_cast<GLsizei>(vertexCount_));
     glBindVertexArray(0);
 }
+
+void GpuMesh::drawPoints() const { drawVertices(GL_POINTS); }
+void GpuMesh::drawLines() const { drawVertices(GL_LINES); }
 
 void GpuMesh::draw() const {
     if (indexCount_ == 0) return;  // nothing to draw; VAO 0 would be an error in the core profile

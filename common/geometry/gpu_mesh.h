@@ -27,10 +27,13 @@ public:
     void draw() const;
     // Draws every vertex as one point, the indices unused (e.g. one point per texel).
     void drawPoints() const;
+    // Draws vertices 2k and 2k + 1 as one line each, the indices unused (e.g. tangent frames).
+    void drawLines() const;
     size_t indexCount() const { return indexCount_; }
 
 private:
     void release();
+    void drawVertices(GLenum mode) const;
 
     GLuint vertexArray_ = 0;
     GLuint vertexBuffer_ = 0;

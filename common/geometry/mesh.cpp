@@ -26,10 +26,6 @@ constexpr int kMinPlaneDivisions = 1;
 constexpr uint64_t kMaxVertexCount = std::numeric_limits<uint32_t>::max();
 // The largest subdivision whose vertex count (1 + 10 * 4^n + 11 * 2^n) fits kMaxVertexCount.
 constexpr int kMaxIcosphereSubdivisions = 14;
-// Below this fraction of its length, dP/du is taken to be parallel to the normal.
-constexpr float kParallelTolerance = 1e-4f;
-// If |normal.x| exceeds this, the fallback tangent starts from +z instead of +x.
-constexpr float kMostlyX = 0.9f;
 
 // ---- parameter checks -------------------------------------------------------------------
 
@@ -189,11 +185,6 @@ void subdivide(MeshData& mesh) {
     }
 }
 
-// Some unit vector orthogonal to the unit vector `normal`.
-glm::vec3 anyPerpendicular(const glm::vec3& normal) {
-    const glm::vec3 axis = std::abs(normal.x) < kMostlyX ? glm::vec3(1, 0, 0) : glm::vec3(0, 0, 1);
-    return glm::normalize(axis - normal * glm::dot(normal, axis));
-}
 
 }  // namespace
 
@@ -246,7 +237,6 @@ MeshData makeIcosphere(float radius, int subdivisions) {
         mesh.normals.push_back(position);  // still on the unit sphere
         position *= radius;
     }
-    computeTangents(mesh);
     return mesh;
 }
 
@@ -303,43 +293,6 @@ MeshData makeTorus(float majorRadius, float minorRadius, int majorSegments, int 
         const glm::vec3 normal = std::cos(psi) * outward + std::sin(psi) * glm::vec3(0, 1, 0);
         return SurfacePoint{majorRadius * outward + minorRadius * normal, normal, longitudeTangent(theta)};
     });
-}
-
-void computeTangents(MeshData& mesh) {
-    validateMesh(mesh);
-    const size_t n = mesh.vertexCount();
-    if (mesh.normals.size() != n || mesh.uvs.size() != n) {
-        throw std::invalid_argument("computeTangents: the mesh needs normals and uvs");
-    }
-    // Sums over each vertex's triangles of dP/du and dP/dv.
-    std::vector<glm::vec3> alongU(n), alongV(n);
-    for (size_t i = 0; i < mesh.indices.size(); i += 3) {
-        const uint32_t corner[3] = {mesh.indices[i], mesh.indices[i + 1], mesh.indices[i + 2]};
-        const glm::vec3 edge1 = mesh.positions[corner[1]] - mesh.positions[corner[0]];
-        const glm::vec3 edge2 = mesh.positions[corner[2]] - mesh.positions[corner[0]];
-        const glm::vec2 duv1 = mesh.uvs[corner[1]] - mesh.uvs[corner[0]];
-        const glm::vec2 duv2 = mesh.uvs[corner[2]] - mesh.uvs[corner[0]];
-        // Solve edge = duv.x * dP/du + duv.y * dP/dv for both edges.
-        const float inverseDeterminant = 1.0f / (duv1.x * duv2.y - duv2.x * duv1.y);
-        if (!std::isfinite(inverseDeterminant)) continue;  // zero uv area: no direction to learn
-        const glm::vec3 dPdu = (edge1 * duv2.y - edge2 * duv1.y) * inverseDeterminant;
-        const glm::vec3 dPdv = (edge2 * duv1.x - edge1 * duv2.x) * inverseDeterminant;
-        for (uint32_t vertex : corner) {
-            alongU[vertex] += dPdu;
-            alongV[vertex] += dPdv;
-        }
-    }
-    mesh.tangents.resize(n);
-    for (size_t i = 0; i < n; ++i) {
-        const glm::vec3& normal = mesh.normals[i];
-        // Gram-Schmidt: keep the part of dP/du that lies in the tangent plane.
-        glm::vec3 tangent = alongU[i] - normal * glm::dot(normal, alongU[i]);
-        const float length = glm::length(tangent);
-        // Written so that a zero sum (0 > 0) and NaN both take the fallback.
-        tangent = length > kParallelTolerance * glm::length(alongU[i]) ? tangent / length : anyPerpendicular(normal);
-        const float handedness = glm::dot(glm::cross(normal, tangent), alongV[i]) < 0.0f ? -1.0f : 1.0f;
-        mesh.tangents[i] = glm::vec4(tangent, handedness);
-    }
 }
 
 }  // namespace sandbox

@@ -41,7 +41,9 @@ struct MeshData {
 // not a multiple of 3 or an index is out of range.
 void validateMesh(const MeshData& mesh);
 
-// Generators. All produce positions, unit outward normals, uvs in [0,1] and tangents; where a
+// Generators. All produce positions, unit outward normals and uvs in [0,1], and all but the
+// icosphere exact tangents of their parametrisation (a mesh of any other source gets its
+// tangents from lab 07's computeTangents, the student's C++); where a
 // uv seam or pole needs it, vertices are duplicated so no triangle's uvs wrap around.
 // Invalid parameters throw std::invalid_argument naming the parameter and its value.
 
@@ -54,7 +56,7 @@ MeshData makeUVSphere(float radius, int segments, int rings);
 
 // Icosahedron with every triangle split into four, `subdivisions` times (0..14), points pushed
 // onto the sphere. uvs follow the classic icosahedron net (5.5 columns x 3 rows, columns along
-// longitude), so vertices on the net's cut edges are duplicated.
+// longitude), so vertices on the net's cut edges are duplicated. No tangents.
 // Vertices: 1 + 10 * 4^n + 11 * 2^n. Triangles: 20 * 4^n.
 MeshData makeIcosphere(float radius, int subdivisions);
 
@@ -72,12 +74,5 @@ MeshData makePlane(float width, float depth, int divisionsX, int divisionsZ);
 // u runs around the y axis (majorSegments >= 3), v around the tube (minorSegments >= 3).
 // Vertices: (majorSegments + 1) * (minorSegments + 1). Triangles: 2 * majorSegments * minorSegments.
 MeshData makeTorus(float majorRadius, float minorRadius, int majorSegments, int minorSegments);
-
-// Per-vertex tangents from the uvs (Lengyel's method): each triangle's dP/du and dP/dv are
-// summed at its corners, then dP/du is orthogonalised against the (unit) normal and w records
-// whether dP/dv agrees with cross(normal, tangent). Where the uvs give no direction (zero uv
-// area) an arbitrary unit vector orthogonal to the normal is used. Needs normals and uvs;
-// throws std::invalid_argument without them.
-void computeTangents(MeshData& mesh);
 
 }  // namespace sandbox

@@ -239,7 +239,6 @@ MeshData loadObj(const std::string& path) {
 
     MeshData mesh = buildMesh(attrib, shapes);
     if (mesh.indices.empty()) throw FileError(path + ": contains no faces");
-    if (!mesh.normals.empty() && !mesh.uvs.empty()) computeTangents(mesh);
     return mesh;
 }
 

@@ -13,7 +13,7 @@ namespace sandbox {
 //   - If the file has no normals (`f v/vt`), `normals` stays EMPTY: the caller computes vertex
 //     normals itself if it wants them. Normals in the file are normalised.
 //   - If the file has no texture coordinates (`f v//vn`), `uvs` stays empty.
-//   - `tangents` are computed (computeTangents) only when both normals and uvs are present.
+//   - `tangents` stay empty: lab 07 computes them (its computeTangents, the student's C++).
 // Positions and normals are taken as object space, as written.
 // Errors throw FileError: "PATH: cannot open file", "PATH: contains no faces", and for a malformed
 // line "PATH:LINE: message" (a non-numeric or missing coordinate, a face with fewer than 3

@@ -6,7 +6,7 @@
 
 #include "core/error.h"
 #include "core/paths.h"
-#include "geometry/obj.h"
+#include "scene/user_model.h"
 #include "scene.h"
 #include "texture/procedural.h"
 
@@ -47,11 +47,6 @@ sandbox::MeshData triangleNear(const sandbox::MeshData& mesh, glm::vec2 uv) {
     return one;
 }
 
-std::string resolve(const std::string& path) {
-    if (path.empty() || path[0] == '/' || sandbox::fileExists(path)) return path;
-    return sandbox::sourceRoot() + "/" + path;
-}
-
 sandbox::Texture2D checkerTexture() {
     return sandbox::Texture2D(sandbox::makeChecker(kCheckerSize, kCheckerSquares, kCheckerLight, kCheckerDark));
 }
@@ -72,25 +67,6 @@ void declareInputParams(sandbox::Params& params) {
     params.declare(kUvColoursParam, false, "perspective: show uv as a colour (red u, green v) instead of the texture");
 }
 
-sandbox::MeshData loadTexturedModel(const std::string& path) {
-    const std::string file = resolve(path);
-    sandbox::MeshData mesh = sandbox::loadObj(file);
-    if (mesh.uvs.empty())
-        throw sandbox::FileError(file + ": has no texture coordinates (no 'vt' lines used by its faces); "
-                                        "texture mapping needs uv at every vertex");
-    if (mesh.normals.empty())
-        throw sandbox::FileError(file + ": has no normals (no 'vn' lines used by its faces); export it with normals");
-    return mesh;
-}
-
-glm::mat4 fitModel(const sandbox::MeshData& mesh) {
-    glm::vec3 lo(mesh.positions.at(0)), hi(lo);
-    for (const glm::vec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
-    const float halfDiagonal = glm::length(hi - lo) / 2.0f;
-    const float scale = halfDiagonal > 0.0f ? kModelFitRadius / halfDiagonal : 1.0f;
-    return glm::scale(glm::mat4(1.0f), glm::vec3(scale)) * glm::translate(glm::mat4(1.0f), -(lo + hi) / 2.0f);
-}
-
 sandbox::MeshData makeFloor(glm::vec2 tiles) {
     sandbox::MeshData m;
     for (const glm::vec3& corner : kFloorCorners) {
@@ -104,7 +80,7 @@ sandbox::MeshData makeFloor(glm::vec2 tiles) {
 
 LabInputs::LabInputs(const sandbox::Params& params)
     : bakeSphere(sphere(kBakeTessellation)),
-      modelData(loadTexturedModel(params.getString(kModelParam))),
+      modelData(sandbox::scene::loadTexturedModel(params.getString(kModelParam))),
       spacesSphere(sphere(kSpacesTessellation)),
       outlinedTriangle(triangleNear(sphere(kSpacesTessellation), kOutlinedUv)),
       texturedSphere(sphere(kTexturedTessellation)),
@@ -114,12 +90,12 @@ LabInputs::LabInputs(const sandbox::Params& params)
       textureSquare(makeTextureSquare()),
       bakeSphereGpu(bakeSphere),
       earthModel(glm::rotate(glm::mat4(1.0f), glm::radians(kEarthYawDegrees), glm::vec3(0.0f, 1.0f, 0.0f))),
-      modelFit(fitModel(modelData)),
+      modelFit(sandbox::scene::fitModel(modelData, kModelFitRadius)),
       earth(earthTexture()),
       checker(checkerTexture()),
       modelTexture(params.getString(kTextureParam).empty()
                        ? checkerTexture()
-                       : sandbox::Texture2D::fromFile(resolve(params.getString(kTextureParam)))),
+                       : sandbox::Texture2D::fromFile(sandbox::scene::resolveUserFile(params.getString(kTextureParam)))),
       magnified(makeMagnifiedGlyph(),
                 {sandbox::TextureWrap::Repeat, sandbox::TextureFilter::Nearest}),
       fineChecker(sandbox::makeChecker(kFineCheckerSize, kFineCheckerSquares, kCheckerLight, kCheckerDark)),

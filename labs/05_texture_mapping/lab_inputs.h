@@ -19,13 +19,6 @@ inline constexpr const char* kTextureParam = "texture";
 inline constexpr const char* kUvColoursParam = "uv_colours";
 void declareInputParams(sandbox::Params& params);
 
-// An OBJ file for the textured view: relative paths are tried from the working folder, then
-// from the project's root. Throws sandbox::FileError naming the file when it cannot be read or
-// parsed, or has no texture coordinates (vt) or no normals (vn).
-sandbox::MeshData loadTexturedModel(const std::string& path);
-// The model matrix that puts the mesh's bounding-box centre at the origin and makes its half
-// diagonal kModelFitRadius.
-glm::mat4 fitModel(const sandbox::MeshData& mesh);
 // The floor of the perspective and filtering views (scene.h), uv reaching `tiles` at the far corner.
 sandbox::MeshData makeFloor(glm::vec2 tiles);
 

@@ -21,7 +21,7 @@ namespace {
 using sandbox::scene::setIfUsed;
 
 // Texture units of env_lookup.glsl's samplers.
-constexpr int kFacesUnit = 0, kLatLongUnit = 1, kProbeUnit = 2, kCubeUnit = 3, kImageUnit = 4;
+constexpr int kFacesUnit = 0, kLatLongUnit = 1, kProbeUnit = 2, kCubeUnit = 3;
 constexpr float kCrossAspect = 4.0f / 3.0f;
 constexpr int kCrossHairWidth = 1;  // pixels
 
@@ -46,8 +46,8 @@ GpuEnvironment::GpuEnvironment(const std::array<sandbox::Image, sandbox::CubeMap
     : cube(faces), faceLayers(faces) {}
 
 EnvDraw::EnvDraw(sandbox::App& app, const sandbox::Program& mirrorCubeByHand)
-    : image_(app.loadProgram("06_environment_mapping/panel.vert", "06_environment_mapping/image.frag")),
-      cross_(app.loadProgram("06_environment_mapping/panel.vert", "06_environment_mapping/cross.frag")),
+    : picture_(app),
+      cross_(app.loadProgram("common/panel.vert", "06_environment_mapping/cross.frag")),
       sphere_(sandbox::makeUVSphere(kMirrorSphereRadius, kSphereSegments, kSphereRings)),
       torus_(sandbox::makeTorus(kTorusMajor, kTorusMinor, kTorusMajorSegments, kTorusMinorSegments)),
       sphereModel_(glm::translate(glm::mat4(1.0f), kMirrorSphereCentre)),
@@ -131,11 +131,7 @@ void EnvDraw::metal(const GpuEnvironment& env, Lookup lookup, const sandbox::Orb
 }
 
 void EnvDraw::picture(const sandbox::Texture2D& texture, const sandbox::scene::Panel& panel) const {
-    sandbox::scene::setFittedViewport(panel, float(texture.width()) / float(texture.height()));
-    image_.use();
-    texture.bind(kImageUnit);
-    image_.set("uImage", kImageUnit);
-    screen_.draw();
+    picture_.draw(texture, panel);
 }
 
 void EnvDraw::cross(const GpuEnvironment& env, const sandbox::scene::Panel& panel) const {

@@ -13,6 +13,7 @@
 #include "image/image.h"
 #include "scene/lighting.h"
 #include "scene/panels.h"
+#include "scene/picture.h"
 #include "texture/texture.h"
 
 namespace environment_mapping {
@@ -67,7 +68,8 @@ private:
                      const sandbox::scene::Panel& panel, const sandbox::scene::Lighting& lighting) const;
 
     std::map<std::pair<Use, Lookup>, const sandbox::Program*> programs_;
-    const sandbox::Program &image_, &cross_;
+    sandbox::scene::PictureDraw picture_;
+    const sandbox::Program& cross_;
     sandbox::GpuMesh sphere_, torus_;
     glm::mat4 sphereModel_, torusModel_;
     sandbox::ScreenTriangle screen_;

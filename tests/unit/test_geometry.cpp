@@ -43,24 +43,29 @@ glm::vec3 faceNormal(const MeshData& mesh, size_t triangle) {
 // What every generated mesh promises: the counts, a full set of attributes, no NaN, unit
 // outward-facing frames, uvs in [0,1], indices in range and counter-clockwise triangles (the
 // edges' cross product agrees with the vertex normals).
-void expectWellFormed(const MeshData& mesh, size_t vertices, size_t triangles) {
+// Tangents: a unit frame per vertex, or none at all where `tangents` is Tangents::None.
+enum class Tangents { Frame, None };
+void expectWellFormed(const MeshData& mesh, size_t vertices, size_t triangles, Tangents tangents = Tangents::Frame) {
     ASSERT_EQ(mesh.vertexCount(), vertices);
     ASSERT_EQ(mesh.triangleCount(), triangles);
     ASSERT_EQ(mesh.indices.size(), 3 * triangles);
     ASSERT_EQ(mesh.normals.size(), vertices);
     ASSERT_EQ(mesh.uvs.size(), vertices);
-    ASSERT_EQ(mesh.tangents.size(), vertices);
+    ASSERT_EQ(mesh.tangents.size(), tangents == Tangents::Frame ? vertices : 0);
     for (size_t i = 0; i < vertices; ++i) {
         SCOPED_TRACE("vertex " + std::to_string(i));
         const glm::vec3& n = mesh.normals[i];
-        const glm::vec4& t = mesh.tangents[i];
         const glm::vec2& uv = mesh.uvs[i];
         ASSERT_TRUE(isFinite(glm::vec4(mesh.positions[i], 0)) && isFinite(glm::vec4(n, 0)) &&
-                    isFinite(glm::vec4(uv, 0, 0)) && isFinite(t));
+                    isFinite(glm::vec4(uv, 0, 0)));
         ASSERT_NEAR(glm::length(n), 1.0f, kUnitTolerance);
-        ASSERT_NEAR(glm::length(glm::vec3(t)), 1.0f, kTangentTolerance);
-        ASSERT_NEAR(glm::dot(glm::vec3(t), n), 0.0f, kTangentTolerance);
-        ASSERT_EQ(std::abs(t.w), 1.0f);
+        if (tangents == Tangents::Frame) {
+            const glm::vec4& t = mesh.tangents[i];
+            ASSERT_TRUE(isFinite(t));
+            ASSERT_NEAR(glm::length(glm::vec3(t)), 1.0f, kTangentTolerance);
+            ASSERT_NEAR(glm::dot(glm::vec3(t), n), 0.0f, kTangentTolerance);
+            ASSERT_EQ(std::abs(t.w), 1.0f);
+        }
         ASSERT_TRUE(uv.x >= 0 && uv.x <= 1 && uv.y >= 0 && uv.y <= 1) << uv.x << ", " << uv.y;
     }
     for (uint32_t index : mesh.indices) ASSERT_LT(index, vertices);
@@ -153,7 +158,7 @@ TEST_P(GeometryIcosphere, IsWellFormedOnTheSphere) {
     const size_t triangles = 20 * (size_t(1) << (2 * n));
     const size_t boundaryEdges = 22 * (size_t(1) << n);
     const size_t vertices = 1 + (triangles + boundaryEdges) / 2;
-    expectWellFormed(mesh, vertices, triangles);
+    expectWellFormed(mesh, vertices, triangles, Tangents::None);
     expectOnSphere(mesh, radius);
     // A net triangle spans one column (1/5.5) and one row (1/3) of uv; subdivision halves that.
     const float shrink = float(1 << n);
@@ -259,50 +264,7 @@ TEST(GeometryTorusParams, InvalidParametersThrow) {
     expectInvalidArgument([] { sandbox::makeTorus(0.5f, 1, 8, 8); }, "majorRadius", "0.5");
 }
 
-// ---- computeTangents and validateMesh ----------------------------------------------------
-
-TEST(GeometryTangents, PlaneTangentRunsAlongU) {
-    MeshData mesh = sandbox::makePlane(2, 2, 3, 3);
-    mesh.tangents.clear();
-    sandbox::computeTangents(mesh);
-    // u grows along +x and v along -z = cross(+y, +x): right-handed.
-    for (const glm::vec4& t : mesh.tangents) EXPECT_EQ(t, glm::vec4(1, 0, 0, 1));
-}
-
-TEST(GeometryTangents, MirroredUvsAreLeftHanded) {
-    MeshData mesh = sandbox::makePlane(2, 2, 3, 3);
-    for (glm::vec2& uv : mesh.uvs) uv.x = 1 - uv.x;  // u now grows along -x
-    sandbox::computeTangents(mesh);
-    for (const glm::vec4& t : mesh.tangents) EXPECT_EQ(t, glm::vec4(-1, 0, 0, -1));
-}
-
-TEST(GeometryTangents, MatchTheSphereGeneratorIncludingPoles) {
-    const MeshData analytic = sandbox::makeUVSphere(1, 32, 16);
-    MeshData computed = analytic;
-    sandbox::computeTangents(computed);
-    expectWellFormed(computed, analytic.vertexCount(), analytic.triangleCount());
-    for (size_t i = 0; i < analytic.vertexCount(); ++i) {
-        // Within a fraction of a segment's angle (at the poles, half a segment).
-        EXPECT_GT(glm::dot(glm::vec3(computed.tangents[i]), glm::vec3(analytic.tangents[i])), 0.99f) << i;
-        EXPECT_EQ(computed.tangents[i].w, analytic.tangents[i].w) << i;
-    }
-}
-
-TEST(GeometryTangents, DegenerateUvsStillGiveAUnitOrthogonalTangent) {
-    MeshData mesh = sandbox::makeUVSphere(1, 8, 4);
-    for (glm::vec2& uv : mesh.uvs) uv = glm::vec2(0.5f);  // no uv area anywhere
-    sandbox::computeTangents(mesh);
-    expectWellFormed(mesh, mesh.vertexCount(), mesh.triangleCount());
-}
-
-TEST(GeometryTangents, NeedNormalsAndUvs) {
-    MeshData noNormals = sandbox::makeCube(1);
-    noNormals.normals.clear();
-    EXPECT_THROW(sandbox::computeTangents(noNormals), std::invalid_argument);
-    MeshData noUvs = sandbox::makeCube(1);
-    noUvs.uvs.clear();
-    EXPECT_THROW(sandbox::computeTangents(noUvs), std::invalid_argument);
-}
+// ---- validateMesh ------------------------------------------------------------------------
 
 TEST(GeometryValidate, RejectsInconsistentMeshes) {
     EXPECT_NO_THROW(sandbox::validateMesh(sandbox::makeCube(1)));
@@ -362,7 +324,7 @@ TEST(ObjLoader, LoadsTheTetrahedronAsWritten) {
     ASSERT_EQ(mesh.triangleCount(), 4u);
     ASSERT_EQ(mesh.normals.size(), 8u);
     ASSERT_EQ(mesh.uvs.size(), 8u);
-    ASSERT_EQ(mesh.tangents.size(), 8u);
+    EXPECT_TRUE(mesh.tangents.empty());  // lab 07's to compute
     // The first face, "f 1/1/1 2/2/2 3/3/3", gives the first three vertices.
     EXPECT_EQ(mesh.positions[0], glm::vec3(1, 1, 1));
     EXPECT_EQ(mesh.positions[1], glm::vec3(1, -1, -1));
@@ -374,10 +336,6 @@ TEST(ObjLoader, LoadsTheTetrahedronAsWritten) {
     expectNear(mesh.normals[0], glm::vec3(1 / std::sqrt(3.0f)), kUnitTolerance);
     EXPECT_EQ((std::vector<uint32_t>{mesh.indices.begin(), mesh.indices.begin() + 3}), (std::vector<uint32_t>{0, 1, 2}));
     expectWoundOutward(mesh);
-    for (size_t i = 0; i < mesh.vertexCount(); ++i) {
-        EXPECT_NEAR(glm::length(glm::vec3(mesh.tangents[i])), 1.0f, kTangentTolerance);
-        EXPECT_NEAR(glm::dot(glm::vec3(mesh.tangents[i]), mesh.normals[i]), 0.0f, kTangentTolerance);
-    }
 }
 
 TEST(ObjLoader, TriangulatesQuadsAndLeavesMissingAttributesEmpty) {

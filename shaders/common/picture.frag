@@ -1,5 +1,5 @@
 #version 330 core
-// A 2D picture as it is (the probe, the lat-long map), uv in the picture's texture space.
+// A 2D picture as it is (a probe, a lat-long map, a height map), uv in its texture space.
 in vec2 vUv;
 uniform sampler2D uImage;
 out vec4 fragColour;

@@ -1,0 +1,84 @@
+#include "bump_draw.h"
+
+#include "framebuffer/framebuffer.h"
+#include "gl/gl.h"
+#include "scene.h"
+#include "scene/camera_uniforms.h"
+#include "scene/mesh_draw.h"
+#include "scene/optional_uniform.h"
+
+namespace bump_mapping {
+namespace {
+
+using sandbox::scene::setIfUsed;
+
+// Texture units of the surface shaders' samplers.
+constexpr int kHeightUnit = 0, kNormalMapUnit = 1, kAlbedoUnit = 2;
+constexpr const char* kSurfaceVertex = "07_bump_mapping/surface.vert";
+constexpr const char* kBumpedFragment = "07_bump_mapping/bumped.frag";
+
+void bindTexture(const sandbox::Program& program, const char* sampler, const sandbox::Texture2D* texture, int unit) {
+    if (!texture) return;
+    texture->bind(unit);
+    setIfUsed(program, sampler, unit);
+}
+
+}  // namespace
+
+BumpDraw::BumpDraw(sandbox::App& app, const sandbox::Program& bumped, const sandbox::scene::ShapeMeshes& meshes)
+    : app_(app),
+      bumped_(bumped),
+      flat_(app.loadProgram(kSurfaceVertex, "07_bump_mapping/flat.frag")),
+      normalMapped_(app.loadProgram(kSurfaceVertex, "07_bump_mapping/normal_mapped.frag")),
+      displaced_(app.loadProgram("07_bump_mapping/displaced.vert", kBumpedFragment)),
+      frame_(app.loadProgram("07_bump_mapping/frame.vert", "07_bump_mapping/frame.frag")),
+      bake_(app.loadProgram("common/panel.vert", "07_bump_mapping/normal_bake.frag")),
+      meshes_(meshes),
+      picture_(app) {}
+
+sandbox::Texture2D BumpDraw::bakeNormalMap(const sandbox::Texture2D& height) const {
+    const sandbox::Framebuffer target(height.width(), height.height(), sandbox::ColorFormat::RGBA8,
+                                      sandbox::DepthAttachment::None);
+    target.bind();
+    glDisable(GL_DEPTH_TEST);
+    bake_.use();
+    bindTexture(bake_, "uHeight", &height, kHeightUnit);
+    setIfUsed(bake_, "uKh", kKh);
+    setIfUsed(bake_, "uKn", kKn);
+    screen_.draw();
+    glEnable(GL_DEPTH_TEST);
+    const sandbox::Image map = target.readColor();
+    app_.bindScreen();
+    return sandbox::Texture2D(map);
+}
+
+void BumpDraw::surface(const sandbox::GpuMesh& mesh, const glm::mat4& model, const Look& look,
+                       const sandbox::OrbitCamera& camera, const sandbox::scene::Panel& panel,
+                       const sandbox::scene::Lighting& lighting) const {
+    const sandbox::Program& program = look.surface == Surface::Flat           ? flat_
+                                      : look.surface == Surface::NormalMapped ? normalMapped_
+                                      : look.surface == Surface::Displaced    ? displaced_
+                                                                              : bumped_;
+    program.use();
+    bindTexture(program, "uHeight", look.height, kHeightUnit);
+    bindTexture(program, "uNormalMap", look.normalMap, kNormalMapUnit);
+    bindTexture(program, "uAlbedo", look.albedo, kAlbedoUnit);
+    setIfUsed(program, "uKh", kKh);
+    setIfUsed(program, "uKn", kKn * look.knScale);
+    setIfUsed(program, "uShowNormals", look.showNormals);
+    sandbox::scene::drawLitMesh({program, meshes_, camera, panel.aspect(), lighting}, mesh, model);
+}
+
+void BumpDraw::frames(const sandbox::GpuMesh& lines, const glm::mat4& model, const sandbox::OrbitCamera& camera,
+                      const sandbox::scene::Panel& panel) const {
+    frame_.use();
+    sandbox::scene::setCamera(frame_, camera, panel.aspect());
+    frame_.set("uModel", model);
+    lines.drawLines();
+}
+
+void BumpDraw::picture(const sandbox::Texture2D& texture, const sandbox::scene::Panel& panel) const {
+    picture_.draw(texture, panel);
+}
+
+}  // namespace bump_mapping

@@ -1,0 +1,113 @@
+#include "bump_inputs.h"
+
+#include <string>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/error.h"
+#include "geometry/mesh.h"
+#include "scene.h"
+#include "scene/user_model.h"
+#include "texture/procedural.h"
+
+namespace bump_mapping {
+namespace {
+
+// Lines start this far above the surface (world units), so that the surface does not hide them.
+constexpr float kFrameLift = 0.004f;
+const glm::u8vec4 kWhite{255, 255, 255, 255};
+
+// `mesh` with its positions and frames moved by `model` (a rotation and translation).
+sandbox::MeshData transformed(sandbox::MeshData mesh, const glm::mat4& model) {
+    const glm::mat3 rotation(model);
+    for (glm::vec3& p : mesh.positions) p = glm::vec3(model * glm::vec4(p, 1.0f));
+    for (glm::vec3& n : mesh.normals) n = rotation * n;
+    for (glm::vec4& t : mesh.tangents) t = glm::vec4(rotation * glm::vec3(t), t.w);
+    return mesh;
+}
+
+// scene.h's wall: two halves in z = 0 facing +z, the right one's u mirrored.
+sandbox::MeshData makeWall() {
+    const glm::mat4 faceFront = glm::rotate(glm::mat4(1.0f), glm::half_pi<float>(), glm::vec3(1, 0, 0));  // +y -> +z
+    sandbox::MeshData wall;
+    for (const float side : {-1.0f, 1.0f}) {
+        sandbox::MeshData half = sandbox::makePlane(kWallSize / 2, kWallSize, kWallDivisions, kWallDivisions);
+        for (glm::vec2& uv : half.uvs) uv = glm::vec2(side < 0 ? uv.x : 1.0f - uv.x, uv.y * kWallTiles);
+        const glm::mat4 place = glm::translate(glm::mat4(1.0f), glm::vec3(side * kWallSize / 4, 0, 0)) * faceFront;
+        half = transformed(half, place);
+        const auto base = uint32_t(wall.positions.size());
+        wall.positions.insert(wall.positions.end(), half.positions.begin(), half.positions.end());
+        wall.normals.insert(wall.normals.end(), half.normals.begin(), half.normals.end());
+        wall.uvs.insert(wall.uvs.end(), half.uvs.begin(), half.uvs.end());
+        for (const uint32_t i : half.indices) wall.indices.push_back(base + i);
+    }
+    return wall;
+}
+
+sandbox::MeshData makeSphere(int segments, int rings) {
+    sandbox::MeshData sphere = sandbox::makeUVSphere(kSphereRadius, segments, rings);
+    for (glm::vec2& uv : sphere.uvs) uv *= kSphereTiles;
+    return sphere;
+}
+
+sandbox::Texture2D imageOrWhite(const std::string& path) {
+    if (path.empty()) return sandbox::Texture2D(sandbox::Image(1, 1, kWhite));
+    return sandbox::Texture2D::fromFile(sandbox::scene::resolveUserFile(path));
+}
+
+UserModel loadModel(const sandbox::Params& params, const TangentsFunction& tangents, const sandbox::Texture2D& bricksMap,
+                    const NormalMapBake& bake) {
+    const sandbox::MeshData mesh = withTangents(sandbox::scene::loadTexturedModel(params.getString(kModelParam)), tangents);
+    const std::string& normalMap = params.getString(kNormalMapParam);
+    return {sandbox::GpuMesh(mesh), sandbox::GpuMesh(frameLines(mesh, kFrameLength)),
+            sandbox::scene::fitModel(mesh, kModelFitRadius), imageOrWhite(params.getString(kTextureParam)),
+            normalMap.empty() ? bake(bricksMap) : sandbox::Texture2D::fromFile(sandbox::scene::resolveUserFile(normalMap))};
+}
+
+}  // namespace
+
+void declareInputParams(sandbox::Params& params) {
+    params.declare(kModelParam, std::string(), "normal_map, tangent_frame: an OBJ file (with uvs and normals) instead of the sphere");
+    params.declare(kTextureParam, std::string(), "with model: its colour texture (any file stb reads; empty: white)");
+    params.declare(kNormalMapParam, std::string(), "with model: its tangent-space normal map (empty: the bricks' map)");
+}
+
+sandbox::MeshData withTangents(sandbox::MeshData mesh, const TangentsFunction& tangents) {
+    std::vector<glm::vec4> computed = tangents(mesh.positions, mesh.normals, mesh.uvs, mesh.indices);
+    if (computed.size() != mesh.positions.size())
+        throw sandbox::Error(sandbox::ExitCode::Failure, "labs/07_bump_mapping/tangents.cpp: computeTangents returned " + std::to_string(computed.size()) + " tangents for " +
+                             std::to_string(mesh.positions.size()) + " vertices: it must return one per vertex");
+    mesh.tangents = std::move(computed);
+    return mesh;
+}
+
+sandbox::MeshData frameLines(const sandbox::MeshData& mesh, float length) {
+    sandbox::MeshData lines;
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+        const glm::vec3 n = mesh.normals[i], t(mesh.tangents[i]);
+        const glm::vec3 b = mesh.tangents[i].w * glm::cross(n, t);
+        const glm::vec3 start = mesh.positions[i] + kFrameLift * n;
+        for (const auto& [axis, colour] : {std::pair{t, kTangentColour}, {b, kBitangentColour}, {n, kNormalColour}}) {
+            lines.positions.insert(lines.positions.end(), {start, start + length * axis});
+            lines.normals.insert(lines.normals.end(), {colour, colour});
+        }
+    }
+    return lines;
+}
+
+BumpInputs::BumpInputs(const sandbox::Params& params, const TangentsFunction& tangents, const NormalMapBake& bake)
+    : wallData(withTangents(makeWall(), tangents)),
+      frameSphereData(withTangents(makeSphere(kFrameSphereSegments, kFrameSphereRings), tangents)),
+      height(sandbox::makeBricksHeight(kHeightMapSize, kBricks)),
+      normalMap(bake(height)),
+      white(sandbox::Image(1, 1, kWhite)),
+      wall(wallData),
+      sphere(withTangents(makeSphere(kSphereSegments, kSphereRings), tangents)),
+      fineSphere(withTangents(makeSphere(kFineSphereSegments, kFineSphereRings), tangents)),
+      frameSphere(frameSphereData),
+      wallFrames(frameLines(wallData, kFrameLength)),
+      sphereFrames(frameLines(frameSphereData, kFrameLength)) {
+    if (!params.getString(kModelParam).empty()) model.emplace(loadModel(params, tangents, height, bake));
+}
+
+}  // namespace bump_mapping
