@@ -137,10 +137,13 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--grader", required=True)
     parser.add_argument("--root", required=True)
+    parser.add_argument("--lab", type=int, action="append", default=[],
+                        help="check only this lab (repeatable): its solution, starter and mistakes")
     args = parser.parse_args()
     work = tempfile.mkdtemp(prefix="sandbox-check-grader-")
+    only = [arg for lab in args.lab for arg in ("--lab", str(lab))]
 
-    solution = grade(args.grader, os.path.join(work, "solution"), "--solution")
+    solution = grade(args.grader, os.path.join(work, "solution"), "--solution", *only)
     if solution:
         images = 0
         for lab, (score, top) in sorted(by_lab(solution).items()):
@@ -154,7 +157,7 @@ def main():
         if images == 0:
             fail("report.html of the solutions shows no Expected | Yours | Difference images")
 
-    starter = grade(args.grader, os.path.join(work, "starter"))
+    starter = grade(args.grader, os.path.join(work, "starter"), *only)
     if starter:
         for lab, (score, top) in sorted(by_lab(starter).items()):
             print(f"starter {lab}: {score}/{top}")
@@ -168,6 +171,8 @@ def main():
             mistake = mistakes.parse(path)
         except mistakes.PatchError as e:
             fail(str(e))
+            continue
+        if args.lab and mistake.lab_number not in args.lab:
             continue
         check_mistake_patch(args, mistake, os.path.join(work, mistake.lab, mistake.name))
 
