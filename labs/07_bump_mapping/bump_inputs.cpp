@@ -1,5 +1,6 @@
 #include "bump_inputs.h"
 
+#include <algorithm>
 #include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -50,26 +51,25 @@ sandbox::MeshData makeSphere(int segments, int rings) {
     return sphere;
 }
 
-sandbox::Texture2D imageOrWhite(const std::string& path) {
-    if (path.empty()) return sandbox::Texture2D(sandbox::Image(1, 1, kWhite));
+// The image file the user named, else the default made by `otherwise`.
+template <class Default>
+sandbox::Texture2D userImageOr(const std::string& path, Default otherwise) {
+    if (path.empty()) return otherwise();
     return sandbox::Texture2D::fromFile(sandbox::scene::resolveUserFile(path));
 }
 
-UserModel loadModel(const sandbox::Params& params, const TangentsFunction& tangents, const sandbox::Texture2D& bricksMap,
-                    const NormalMapBake& bake) {
-    const sandbox::MeshData mesh = withTangents(sandbox::scene::loadTexturedModel(params.getString(kModelParam)), tangents);
-    const std::string& normalMap = params.getString(kNormalMapParam);
-    return {sandbox::GpuMesh(mesh), sandbox::GpuMesh(frameLines(mesh, kFrameLength)),
-            sandbox::scene::fitModel(mesh, kModelFitRadius), imageOrWhite(params.getString(kTextureParam)),
-            normalMap.empty() ? bake(bricksMap) : sandbox::Texture2D::fromFile(sandbox::scene::resolveUserFile(normalMap))};
+UserModel loadModel(const std::string& path, const TangentsFunction& tangents) {
+    const sandbox::MeshData mesh = withTangents(sandbox::scene::loadTexturedModel(path), tangents);
+    return {sandbox::GpuMesh(mesh), sandbox::GpuMesh(frameLines(mesh, kFrameLength, kMaxModelFrames)),
+            sandbox::scene::fitModel(mesh, kModelFitRadius)};
 }
 
 }  // namespace
 
 void declareInputParams(sandbox::Params& params) {
     params.declare(kModelParam, std::string(), "normal_map, tangent_frame: an OBJ file (with uvs and normals) instead of the sphere");
-    params.declare(kTextureParam, std::string(), "with model: its colour texture (any file stb reads; empty: white)");
-    params.declare(kNormalMapParam, std::string(), "with model: its tangent-space normal map (empty: the bricks' map)");
+    params.declare(kTextureParam, std::string(), "normal_map: the colour texture, kd = ka (any file stb reads; empty: white)");
+    params.declare(kNormalMapParam, std::string(), "normal_map: a tangent-space normal map file (empty: the one made from the bricks)");
 }
 
 sandbox::MeshData withTangents(sandbox::MeshData mesh, const TangentsFunction& tangents) {
@@ -81,9 +81,10 @@ sandbox::MeshData withTangents(sandbox::MeshData mesh, const TangentsFunction& t
     return mesh;
 }
 
-sandbox::MeshData frameLines(const sandbox::MeshData& mesh, float length) {
+sandbox::MeshData frameLines(const sandbox::MeshData& mesh, float length, size_t maxFrames) {
     sandbox::MeshData lines;
-    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+    const size_t stride = std::max<size_t>(1, (mesh.positions.size() + maxFrames - 1) / maxFrames);
+    for (size_t i = 0; i < mesh.positions.size(); i += stride) {
         const glm::vec3 n = mesh.normals[i], t(mesh.tangents[i]);
         const glm::vec3 b = mesh.tangents[i].w * glm::cross(n, t);
         const glm::vec3 start = mesh.positions[i] + kFrameLift * n;
@@ -99,15 +100,19 @@ BumpInputs::BumpInputs(const sandbox::Params& params, const TangentsFunction& ta
     : wallData(withTangents(makeWall(), tangents)),
       frameSphereData(withTangents(makeSphere(kFrameSphereSegments, kFrameSphereRings), tangents)),
       height(sandbox::makeBricksHeight(kHeightMapSize, kBricks)),
-      normalMap(bake(height)),
       white(sandbox::Image(1, 1, kWhite)),
+      albedo(userImageOr(params.getString(kTextureParam), [&] { return sandbox::Texture2D(sandbox::Image(1, 1, kWhite)); })),
+      normalMap(userImageOr(params.getString(kNormalMapParam), [&] { return bake(height); })),
+      userAlbedo(!params.getString(kTextureParam).empty()),
+      userNormalMap(!params.getString(kNormalMapParam).empty()),
       wall(wallData),
       sphere(withTangents(makeSphere(kSphereSegments, kSphereRings), tangents)),
       fineSphere(withTangents(makeSphere(kFineSphereSegments, kFineSphereRings), tangents)),
       frameSphere(frameSphereData),
-      wallFrames(frameLines(wallData, kFrameLength)),
-      sphereFrames(frameLines(frameSphereData, kFrameLength)) {
-    if (!params.getString(kModelParam).empty()) model.emplace(loadModel(params, tangents, height, bake));
+      wallFrames(frameLines(wallData, kFrameLength, wallData.positions.size())),
+      sphereFrames(frameLines(frameSphereData, kFrameLength, frameSphereData.positions.size())) {
+    const std::string& modelPath = params.getString(kModelParam);
+    if (!modelPath.empty()) model.emplace(loadModel(modelPath, tangents));
 }
 
 }  // namespace bump_mapping

@@ -32,14 +32,14 @@ using NormalMapBake = std::function<sandbox::Texture2D(const sandbox::Texture2D&
 // count than one per vertex.
 sandbox::MeshData withTangents(sandbox::MeshData mesh, const TangentsFunction& tangents);
 // The tangent frame of every vertex as coloured lines (scene.h's tangent_frame), for
-// GpuMesh::drawLines with frame.vert: positions and, in the normals' slot, the colours.
-sandbox::MeshData frameLines(const sandbox::MeshData& mesh, float length);
+// GpuMesh::drawLines with frame.vert: positions and, in the normals' slot, the colours. At
+// most `maxFrames` vertices get one, evenly spread over the vertex list.
+sandbox::MeshData frameLines(const sandbox::MeshData& mesh, float length, size_t maxFrames);
 
-// A textured model of the user's (--set model).
+// A model of the user's (--set model), its frames drawn at most kMaxModelFrames vertices.
 struct UserModel {
     sandbox::GpuMesh mesh, frames;
     glm::mat4 fit;
-    sandbox::Texture2D albedo, normalMap;
 };
 
 struct BumpInputs {
@@ -48,7 +48,11 @@ struct BumpInputs {
     BumpInputs& operator=(const BumpInputs&) = delete;
 
     sandbox::MeshData wallData, frameSphereData;  // with tangents, for their frames too
-    sandbox::Texture2D height, normalMap, white;
+    sandbox::Texture2D height, white;
+    // normal_map's textures: the user's files (--set texture, normal_map), else white and the
+    // normal map baked from the height map.
+    sandbox::Texture2D albedo, normalMap;
+    bool userAlbedo, userNormalMap;
     sandbox::GpuMesh wall, sphere, fineSphere, frameSphere, wallFrames, sphereFrames;
     std::optional<UserModel> model;
 };

@@ -101,19 +101,14 @@ protected:
     }
 
 private:
-    void drawNormalMapPanel(int i, const sandbox::OrbitCamera& camera, const Panel& p, const Lighting& lighting) const {
+    void drawNormalMapPanel(int i, const sandbox::OrbitCamera& camera, const Panel& p, Lighting lighting) const {
         const BumpInputs& in = *inputs_;
-        const UserModel* model = in.model ? &*in.model : nullptr;
-        if (i == 0) return draw_->picture(model ? model->normalMap : in.normalMap, p);
-        if (!model) {
-            const Look look = i == 1 ? Look{Surface::Bumped, &in.height, nullptr, &in.white}
-                                     : Look{Surface::NormalMapped, nullptr, &in.normalMap, &in.white};
-            return draw_->surface(in.sphere, glm::mat4(1.0f), look, camera, p, lighting);
-        }
-        Lighting textured = lighting;  // kd = ka = the texture's colour
-        textured.material.kd = textured.material.ka = glm::vec3(1.0f);
-        const Look look{i == 1 ? Surface::Flat : Surface::NormalMapped, nullptr, &model->normalMap, &model->albedo};
-        draw_->surface(model->mesh, model->fit, look, camera, p, textured);
+        if (i == 0) return draw_->picture(in.normalMap, p);
+        if (in.userAlbedo) lighting.material.kd = lighting.material.ka = glm::vec3(1.0f);  // the texture's colour
+        const Surface middle = in.userNormalMap ? Surface::Flat : Surface::Bumped;
+        const Look look{i == 1 ? middle : Surface::NormalMapped, &in.height, &in.normalMap, &in.albedo};
+        if (in.model) return draw_->surface(in.model->mesh, in.model->fit, look, camera, p, lighting);
+        draw_->surface(in.sphere, glm::mat4(1.0f), look, camera, p, lighting);
     }
     void drawFramePanel(int i, const sandbox::OrbitCamera& camera, const Panel& p, const Lighting& lighting) const {
         const BumpInputs& in = *inputs_;

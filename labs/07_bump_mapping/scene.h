@@ -82,10 +82,10 @@ inline constexpr PanelLayout kNormalsLayout{2, 1};
 //     * 0.5 + 0.5 in 8 bits; the student's functions run by the project's bake), middle the
 //     sphere bump-mapped from the height map, right the sphere normal-mapped: the normal
 //     normalize(tangentFrame(n, tangent) * decodeNormal(the map's colour)). The same picture,
-//     stored differently. With --set model=PATH.obj: the model's own texture (--set texture,
-//     else white) and tangent-space normal map (--set normal_map, else the bricks' map) on it
-//     instead: left the normal map, middle the model shaded with its interpolated normal,
-//     right normal-mapped; kd = ka = the texture's colour.
+//     stored differently. The user's files replace each part: --set model=PATH.obj the sphere,
+//     --set texture=PATH the white colour (then kd = ka = the texture's colour), --set
+//     normal_map=PATH the bricks' map (then the middle panel shows the surface with its
+//     interpolated normal: what the map starts from).
 inline constexpr PanelLayout kNormalMapLayout{3, 1};
 // --- displacement: the fine sphere, left bump-mapped, right displaced: every vertex moved to
 //     displacedPosition(p, n, h(uv), kKn) (the student's, in the vertex shader) and shaded with
@@ -110,7 +110,9 @@ inline const glm::vec3 kBitangentColour{0.25f, 0.9f, 0.25f};
 inline const glm::vec3 kNormalColour{0.3f, 0.5f, 1.0f};
 
 // The model (--set model) is fitted as lab 05 fits it: its bounding box centred on the origin,
-// its half diagonal kModelFitRadius, seen from the sphere camera.
+// its half diagonal kModelFitRadius, seen from the sphere camera. tangent_frame draws the
+// frames of at most kMaxModelFrames of its vertices, evenly spread, so that they stay readable.
 inline constexpr float kModelFitRadius = 1.0f;
+inline constexpr size_t kMaxModelFrames = 400;
 
 }  // namespace bump_mapping
