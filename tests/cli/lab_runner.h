@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "process/process.h"
 #include "temp_dir.h"  // TempDir, which the lab tests write their output into
 
@@ -22,6 +24,20 @@ inline ProcessResult runLabProcess(const std::string& lab, std::vector<std::stri
     options.unsetEnv.push_back("DISPLAY");  // headless even on a desktop
     options.unsetEnv.push_back("WAYLAND_DISPLAY");
     return runProcess(args, options);
+}
+
+// Writes `text` to `path` and returns the path (a file for a lab to read).
+inline std::string writeText(const std::string& path, const std::string& text) {
+    std::ofstream(path) << text;
+    return path;
+}
+
+// The lab stopped with exit 1 and a message that names `file` and says `why`.
+inline void expectFileFailure(const ProcessResult& r, const std::string& file, const std::string& why) {
+    EXPECT_TRUE(r.exited) << r.describe(kLabTimeoutSeconds);
+    EXPECT_EQ(r.exitCode, int(ExitCode::Failure)) << r.err;
+    EXPECT_NE(r.err.find(file), std::string::npos) << "stderr was: " << r.err;
+    EXPECT_NE(r.err.find(why), std::string::npos) << "stderr was: " << r.err;
 }
 
 }  // namespace sandbox::testing

@@ -3,8 +3,6 @@
 // the lab with a message naming the file.
 #include <gtest/gtest.h>
 
-#include <fstream>
-
 #include "core/error.h"
 #include "image/image.h"
 #include "lab_runner.h"
@@ -12,11 +10,12 @@
 using namespace sandbox;
 using sandbox::testing::runLabProcess;
 using sandbox::testing::TempDir;
+using sandbox::testing::expectFileFailure;
+using sandbox::testing::writeText;
 
 namespace {
 
 constexpr const char* kLab = "05_texture_mapping";
-constexpr int kFailure = int(ExitCode::Failure);
 constexpr int kImageSize = 64;
 constexpr glm::u8vec4 kRed{255, 0, 0, 255};
 
@@ -31,11 +30,6 @@ std::string triangleObj(bool uvs, bool normals) {
     return obj + "f 1 2 3\n";
 }
 
-std::string write(const std::string& path, const std::string& text) {
-    std::ofstream(path) << text;
-    return path;
-}
-
 ProcessResult renderTextured(const TempDir& dir, const std::string& model, const std::string& texture) {
     std::vector<std::string> args = {"--headless", "--solution", "--view", "textured", "--out", dir / "out.png",
                                      "--size", "96x64"};
@@ -44,18 +38,11 @@ ProcessResult renderTextured(const TempDir& dir, const std::string& model, const
     return runLabProcess(kLab, args);
 }
 
-void expectFailure(const ProcessResult& r, const std::string& file, const std::string& why) {
-    EXPECT_TRUE(r.exited) << r.describe(sandbox::testing::kLabTimeoutSeconds);
-    EXPECT_EQ(r.exitCode, kFailure) << r.err;
-    EXPECT_NE(r.err.find(file), std::string::npos) << "stderr was: " << r.err;
-    EXPECT_NE(r.err.find(why), std::string::npos) << "stderr was: " << r.err;
-}
-
 }  // namespace
 
 TEST(Lab05Inputs, AnyObjWithUvsAndAnyImageRender) {
     TempDir dir;
-    const std::string model = write(dir / "triangle.obj", triangleObj(true, true));
+    const std::string model = writeText(dir / "triangle.obj", triangleObj(true, true));
     const std::string texture = dir / "red.png";
     writePng(texture, Image(kImageSize, kImageSize, kRed));
     const ProcessResult r = renderTextured(dir, model, texture);
@@ -70,13 +57,13 @@ TEST(Lab05Inputs, AnyObjWithUvsAndAnyImageRender) {
 
 TEST(Lab05Inputs, BadFilesNameTheFileAndWhy) {
     TempDir dir;
-    expectFailure(renderTextured(dir, dir / "missing.obj", ""), "missing.obj", "cannot open file");
-    expectFailure(renderTextured(dir, write(dir / "plain.obj", triangleObj(false, true)), ""), "plain.obj",
+    expectFileFailure(renderTextured(dir, dir / "missing.obj", ""), "missing.obj", "cannot open file");
+    expectFileFailure(renderTextured(dir, writeText(dir / "plain.obj", triangleObj(false, true)), ""), "plain.obj",
                   "has no texture coordinates");
-    expectFailure(renderTextured(dir, write(dir / "flat.obj", triangleObj(true, false)), ""), "flat.obj",
+    expectFileFailure(renderTextured(dir, writeText(dir / "flat.obj", triangleObj(true, false)), ""), "flat.obj",
                   "has no normals");
-    expectFailure(renderTextured(dir, write(dir / "broken.obj", "v 0 0 zero\n"), ""), "broken.obj:1:", "");
-    expectFailure(renderTextured(dir, "", write(dir / "not_an_image.png", "hello")), "not_an_image.png",
+    expectFileFailure(renderTextured(dir, writeText(dir / "broken.obj", "v 0 0 zero\n"), ""), "broken.obj:1:", "");
+    expectFileFailure(renderTextured(dir, "", writeText(dir / "not_an_image.png", "hello")), "not_an_image.png",
                   "unknown image type");
-    expectFailure(renderTextured(dir, "", dir / "missing.png"), "missing.png", "");
+    expectFileFailure(renderTextured(dir, "", dir / "missing.png"), "missing.png", "");
 }

@@ -3,8 +3,6 @@
 // with a message naming the file.
 #include <gtest/gtest.h>
 
-#include <fstream>
-
 #include "core/error.h"
 #include "image/image.h"
 #include "lab_runner.h"
@@ -12,11 +10,12 @@
 using namespace sandbox;
 using sandbox::testing::runLabProcess;
 using sandbox::testing::TempDir;
+using sandbox::testing::expectFileFailure;
+using sandbox::testing::writeText;
 
 namespace {
 
 constexpr const char* kLab = "07_bump_mapping";
-constexpr int kFailure = int(ExitCode::Failure);
 constexpr int kImageSize = 16;
 constexpr glm::u8vec4 kRed{255, 0, 0, 255};
 // A normal map of one colour: n_t = (0.6, 0, 0.8) in TANGENT space (c = n_t / 2 + 1/2), the normal
@@ -31,23 +30,11 @@ std::string triangleObj(bool uvs) {
     return obj + "vt 0 0\nvt 1 0\nvt 0.5 1\nf 1/1/1 2/2/1 3/3/1\n";
 }
 
-std::string write(const std::string& path, const std::string& text) {
-    std::ofstream(path) << text;
-    return path;
-}
-
 ProcessResult renderNormalMap(const TempDir& dir, const std::vector<std::string>& sets) {
     std::vector<std::string> args = {"--headless", "--solution", "--view", "normal_map", "--out", dir / "out.png",
                                      "--size", "192x64"};
     for (const std::string& set : sets) args.insert(args.end(), {"--set", set});
     return runLabProcess(kLab, args);
-}
-
-void expectFailure(const ProcessResult& r, const std::string& file, const std::string& why) {
-    EXPECT_TRUE(r.exited) << r.describe(sandbox::testing::kLabTimeoutSeconds);
-    EXPECT_EQ(r.exitCode, kFailure) << r.err;
-    EXPECT_NE(r.err.find(file), std::string::npos) << "stderr was: " << r.err;
-    EXPECT_NE(r.err.find(why), std::string::npos) << "stderr was: " << r.err;
 }
 
 // The colour at the centre of panel `i` (of kPanels in a row).
@@ -59,7 +46,7 @@ glm::u8vec4 panelCentre(const Image& image, int i) {
 
 TEST(Lab07Inputs, AnObjWithItsTextureAndNormalMapRenders) {
     TempDir dir;
-    const std::string model = write(dir / "triangle.obj", triangleObj(true));
+    const std::string model = writeText(dir / "triangle.obj", triangleObj(true));
     const std::string texture = dir / "red.png", normalMap = dir / "tipped.png";
     writePng(texture, Image(kImageSize, kImageSize, kRed));
     writePng(normalMap, Image(kImageSize, kImageSize, kTippedNormal));
@@ -78,10 +65,10 @@ TEST(Lab07Inputs, AnObjWithItsTextureAndNormalMapRenders) {
 
 TEST(Lab07Inputs, BadFilesNameTheFileAndWhy) {
     TempDir dir;
-    expectFailure(renderNormalMap(dir, {"model=" + dir / "missing.obj"}), "missing.obj", "cannot open file");
-    expectFailure(renderNormalMap(dir, {"model=" + write(dir / "plain.obj", triangleObj(false))}), "plain.obj",
+    expectFileFailure(renderNormalMap(dir, {"model=" + dir / "missing.obj"}), "missing.obj", "cannot open file");
+    expectFileFailure(renderNormalMap(dir, {"model=" + writeText(dir / "plain.obj", triangleObj(false))}), "plain.obj",
                   "has no texture coordinates");
-    expectFailure(renderNormalMap(dir, {"normal_map=" + write(dir / "not_an_image.png", "hello")}), "not_an_image.png",
+    expectFileFailure(renderNormalMap(dir, {"normal_map=" + writeText(dir / "not_an_image.png", "hello")}), "not_an_image.png",
                   "unknown image type");
-    expectFailure(renderNormalMap(dir, {"texture=" + dir / "missing.png"}), "missing.png", "");
+    expectFileFailure(renderNormalMap(dir, {"texture=" + dir / "missing.png"}), "missing.png", "");
 }
