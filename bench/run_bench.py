@@ -194,10 +194,10 @@ def report(backend, results, differences, runs):
     print(f"PNG max channel difference framework vs bare (default run, 0..255): {shown}")
 
 
-GRADING_LABS = ("1", "2", "3", "4", "5", "6")
+GRADING_LABS = ("1", "2", "3", "4", "5", "6", "7")
 GRADING_GOAL_S = 10.0
-# Each lab graded alone, contained: issues 8 and 9's goal for labs 05 and 06 (None: none stated).
-LAB_GOALS_S = {"1": None, "2": None, "3": None, "4": None, "5": 3.0, "6": 3.0}
+# Each lab graded alone, contained: issues 8, 9 and 10's goal for labs 05, 06 and 07 (None: none stated).
+LAB_GOALS_S = {"1": None, "2": None, "3": None, "4": None, "5": 3.0, "6": 3.0, "7": 3.0}
 # Issue 7's goal: grading contained is at most this much slower than the grader before it.
 CONTAINMENT_GOAL_RATIO = 1.5
 
@@ -218,7 +218,7 @@ def time_grader(grader, env, runs, scratch, labs=GRADING_LABS):
 
 
 def bench_grading(build, runs, env, scratch, baseline):
-    """Grading labs 01-06 with the reference solutions, wall time per back-end and containment
+    """Grading every lab with the reference solutions, wall time per back-end and containment
     (goal: at most 10 s on this 2-core machine); with --baseline-grader, the same with an older
     grader (the one before containment, say), runs alternating so that drift hits both."""
     grader = os.path.join(build, "bin", "grader")
