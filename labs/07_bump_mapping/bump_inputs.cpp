@@ -107,6 +107,7 @@ BumpInputs::BumpInputs(const sandbox::Params& params, const TangentsFunction& ta
       userNormalMap(!params.getString(kNormalMapParam).empty()),
       wall(wallData),
       sphere(withTangents(makeSphere(kSphereSegments, kSphereRings), tangents)),
+      smallSphere(withTangents(makeSphere(kSmallSphereSegments, kSmallSphereRings), tangents)),
       fineSphere(withTangents(makeSphere(kFineSphereSegments, kFineSphereRings), tangents)),
       frameSphere(frameSphereData),
       wallFrames(frameLines(wallData, kFrameLength, wallData.positions.size())),

@@ -53,7 +53,7 @@ struct BumpInputs {
     // normal map baked from the height map.
     sandbox::Texture2D albedo, normalMap;
     bool userAlbedo, userNormalMap;
-    sandbox::GpuMesh wall, sphere, fineSphere, frameSphere, wallFrames, sphereFrames;
+    sandbox::GpuMesh wall, sphere, smallSphere, fineSphere, frameSphere, wallFrames, sphereFrames;
     std::optional<UserModel> model;
 };
 

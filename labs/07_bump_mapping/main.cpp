@@ -89,11 +89,12 @@ protected:
             } else if (view.name == "displacement" || view.name == "silhouette") {
                 Look look = bumped;
                 if (i == 1) look.surface = Surface::Displaced;
-                d.surface(in.fineSphere, identity, look, camera, p, lighting);
+                const bool fine = i == 1 || view.name == "silhouette";
+                d.surface(fine ? in.fineSphere : in.sphere, identity, look, camera, p, lighting);
             } else if (view.name == "strength") {
                 Look look = bumped;
                 look.knScale = kStrengthScales[size_t(i)];
-                d.surface(in.sphere, identity, look, camera, p, lighting);
+                d.surface(in.smallSphere, identity, look, camera, p, lighting);
             } else {
                 drawFramePanel(i, camera, p, lighting);
             }

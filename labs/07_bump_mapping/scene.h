@@ -51,9 +51,14 @@ inline constexpr int kWallDivisions = 8;
 // kSphereTiles.x repetitions around and kSphereTiles.y from pole to pole (square at the equator).
 inline constexpr float kSphereRadius = 1.0f;
 inline const glm::vec2 kSphereTiles{4.0f, 2.0f};
-inline constexpr int kSphereSegments = 128, kSphereRings = 64;
-// The finely tessellated sphere that displacement moves: about two texels per vertex.
-inline constexpr int kFineSphereSegments = 512, kFineSphereRings = 256;
+// Tessellated by need (on llvmpipe a frame's cost is mostly its triangles): bump mapping needs
+// none for its detail, so the sphere's are only for a smooth outline; the strength row's small
+// spheres get fewer.
+inline constexpr int kSphereSegments = 96, kSphereRings = 48;
+inline constexpr int kSmallSphereSegments = 48, kSmallSphereRings = 24;
+// The finely tessellated sphere that displacement moves: 4 texels per vertex, so that a
+// brick's bevel (kBricks, 6 texels) spans one or two vertices; finer costs more than it shows.
+inline constexpr int kFineSphereSegments = 256, kFineSphereRings = 128;
 // The coarse sphere whose tangent frames tangent_frame draws, one at every vertex.
 inline constexpr int kFrameSphereSegments = 24, kFrameSphereRings = 12;
 
@@ -87,14 +92,14 @@ inline constexpr PanelLayout kNormalsLayout{2, 1};
 //     normal_map=PATH the bricks' map (then the middle panel shows the surface with its
 //     interpolated normal: what the map starts from).
 inline constexpr PanelLayout kNormalMapLayout{3, 1};
-// --- displacement: the fine sphere, left bump-mapped, right displaced: every vertex moved to
+// --- displacement: left the sphere bump-mapped, right the fine sphere displaced: every vertex moved to
 //     displacedPosition(p, n, h(uv), kKn) (the student's, in the vertex shader) and shaded with
 //     the same perturbed normal. Inside they look alike; the right one's outline is bumpy.
 inline constexpr PanelLayout kDisplacementLayout{2, 1};
-// --- silhouette: the same two from kLimbEye, close to the limb ("添加曲面细节而不添加更多三角形":
+// --- silhouette: the same two from kLimbEye, close to the limb, both on the fine sphere ("添加曲面细节而不添加更多三角形":
 //     the bump-mapped outline is the smooth sphere's, the displaced one has the bricks).
 inline constexpr PanelLayout kSilhouetteLayout{2, 1};
-// --- strength: the sphere bump-mapped with kn scaled by each of kStrengthScales (kh kn grows
+// --- strength: the small sphere bump-mapped with kn scaled by each of kStrengthScales (kh kn grows
 //     from 0, which is flat shading exactly, to 4 times the default).
 inline constexpr std::array<float, 5> kStrengthScales = {0.0f, 0.5f, 1.0f, 2.0f, 4.0f};
 inline constexpr PanelLayout kStrengthLayout{5, 1};
