@@ -65,6 +65,8 @@ protected:
     void draw(const sandbox::App& app, const sandbox::View& view, const sandbox::OrbitCamera& camera,
               const Lighting& lighting) override {
         const int w = app.width(), h = app.height();
+        // Baked from the student's functions every frame it is shown, so that a saved edit shows at once.
+        if (view.name == "normal_map" && !inputs_->userNormalMap) inputs_->normalMap = draw_->bakeNormalMap(inputs_->height);
         const BumpDraw& d = *draw_;
         const BumpInputs& in = *inputs_;
         const glm::mat4 identity(1.0f);
@@ -119,13 +121,12 @@ private:
             draw_->surface(in.wall, identity, flat, camera, p, lighting);
             return draw_->frames(in.wallFrames, identity, camera, p);
         }
-        const sandbox::OrbitCamera sphere(kSphereEye, kTarget, kLens);
         if (in.model) {
-            draw_->surface(in.model->mesh, in.model->fit, flat, sphere, p, lighting);
-            return draw_->frames(in.model->frames, in.model->fit, sphere, p);
+            draw_->surface(in.model->mesh, in.model->fit, flat, camera, p, lighting);
+            return draw_->frames(in.model->frames, in.model->fit, camera, p);
         }
-        draw_->surface(in.frameSphere, identity, flat, sphere, p, lighting);
-        draw_->frames(in.sphereFrames, identity, sphere, p);
+        draw_->surface(in.frameSphere, identity, flat, camera, p, lighting);
+        draw_->frames(in.sphereFrames, identity, camera, p);
     }
 
     std::unique_ptr<BumpDraw> draw_;

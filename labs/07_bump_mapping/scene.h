@@ -34,7 +34,7 @@ inline constexpr float kTileWorldSize = glm::half_pi<float>();
 // kn: the bricks' relief, world units from the mortar to a brick's top. Displacement moves a
 // point by kn h along its normal (p' = p + kn h n).
 inline constexpr float kKn = 0.03f;
-// kh: texels per world unit. The lecture's difference dU = kh kn (h(u + 1/w, v) - h(u, v)) is
+// kh: texels per world unit. GAMES101's difference dU = kh kn (h(u + 1/w, v) - h(u, v)) is
 // then the displaced surface's slope (its rise kn dh over one texel, 1/kh world units long),
 // so bump mapping shades the bricks as displacement would build them.
 inline constexpr float kKh = float(kHeightMapSize) / kTileWorldSize;
@@ -106,8 +106,8 @@ inline constexpr PanelLayout kStrengthLayout{5, 1};
 // --- tangent_frame: flat-shaded, with the tangent frame of computeTangents (the student's C++)
 //     at every vertex as three lines kFrameLength long: T in kTangentColour, B = w cross(N, T)
 //     in kBitangentColour, N in kNormalColour. Left the wall (the right half's T points -x and
-//     its B still +y), right the coarse sphere (T along the longitude, B towards the north pole).
-//     With --set model: the model, right panel.
+//     its B still +y), right the coarse sphere (T east along the circles of latitude, B
+//     towards the north pole), or with --set model the model; both from the wall's camera.
 inline constexpr PanelLayout kFrameLayout{2, 1};
 inline constexpr float kFrameLength = 0.12f;  // world units
 inline const glm::vec3 kTangentColour{1.0f, 0.25f, 0.2f};
@@ -115,7 +115,7 @@ inline const glm::vec3 kBitangentColour{0.25f, 0.9f, 0.25f};
 inline const glm::vec3 kNormalColour{0.3f, 0.5f, 1.0f};
 
 // The model (--set model) is fitted as lab 05 fits it: its bounding box centred on the origin,
-// its half diagonal kModelFitRadius, seen from the sphere camera. tangent_frame draws the
+// its half diagonal kModelFitRadius, seen from its view's camera. tangent_frame draws the
 // frames of at most kMaxModelFrames of its vertices, evenly spread, so that they stay readable.
 inline constexpr float kModelFitRadius = 1.0f;
 inline constexpr size_t kMaxModelFrames = 400;

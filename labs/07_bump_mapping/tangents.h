@@ -19,8 +19,8 @@
 //       det = du1 dv2 - du2 dv1. A triangle with det = 0 (no uv area: degenerate uvs) has no
 //       direction to give and adds nothing. Else f = 1 / det and
 //       T = f (dv2 E1 - dv1 E2)   (dP/du),    B = f (du1 E2 - du2 E1)   (dP/dv),
-//     T and B (not normalised: larger triangles count more) are added to each of its three
-//     vertices' sums sumT and sumB.
+//     T and B (not normalised: a triangle counts by how far the texture stretches over it,
+//     |dP/du|) are added to each of its three vertices' sums sumT and sumB.
 //  2. For each vertex with unit normal N: Gram-Schmidt, t = sumT - (N . sumT) N, and
 //       tangent.xyz = t / |t|,   tangent.w = -1 if cross(N, tangent.xyz) . sumB < 0, else +1.
 //     Where t gives no direction (|t| <= kNoDirection |sumT|, so also sumT = 0: a vertex no

@@ -13,8 +13,8 @@
 // Run:   ./sandbox run 07_bump_mapping --view bump
 // Check: ./sandbox check 7
 
-// The lecture's finite differences, one texel apart, w x h the map's size at level 0
-// (textureSize), heights read with texture():
+// The finite differences (GAMES101's form of the lecture's height -> normal), one texel
+// apart, w x h the map's size at level 0 (textureSize), heights read with texture():
 //     dU = kh * kn * (h(u + 1/w, v) - h(u, v)),   dV = kh * kn * (h(u, v + 1/h) - h(u, v)).
 // The map repeats (GL_REPEAT), so u + 1/w past 1 reads the first column again.
 vec2 heightDifferences(sampler2D heightMap, vec2 uv, float kh, float kn) {
