@@ -7,13 +7,14 @@
 
 namespace sandbox::scene {
 
-ShadingLab::ShadingLab(ShadingStage stage, std::string fragmentShader, std::string vertexShader)
-    : stage_(stage), fragmentShader_(std::move(fragmentShader)), vertexShader_(std::move(vertexShader)) {}
+ShadingLab::ShadingLab(ShadingStage stage, std::string fragmentShader, std::string vertexShader,
+                       const Lighting& defaults)
+    : stage_(stage), defaults_(defaults), fragmentShader_(std::move(fragmentShader)), vertexShader_(std::move(vertexShader)) {}
 
 OrbitCamera ShadingLab::defaultCamera(const std::string&) const { return sphereCamera(); }
 
 void ShadingLab::declareParams(Params& params) {
-    declareShadingParams(params, stage_, kDefaultLighting);
+    declareShadingParams(params, stage_, defaults_);
     declareLabParams(params);
 }
 
@@ -29,7 +30,7 @@ void ShadingLab::setup(App& app) {
 void ShadingLab::render(App& app, const View& view) {
     const OrbitCamera& camera = cameras_.select(app, view.name);
     glEnable(GL_DEPTH_TEST);
-    draw(app, view, camera, shadingFromParams(app.params(), stage_, kDefaultLighting));
+    draw(app, view, camera, shadingFromParams(app.params(), stage_, defaults_));
 }
 
 LitDraw ShadingLab::lit(const OrbitCamera& camera, const Panel& panel, const Lighting& lighting) const {

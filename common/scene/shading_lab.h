@@ -11,6 +11,7 @@
 #include "scene/lit_draw.h"
 #include "scene/panels.h"
 #include "scene/shading_params.h"
+#include "scene/sphere_scene.h"
 #include "scene/view_cameras.h"
 
 namespace sandbox::scene {
@@ -22,8 +23,11 @@ public:
     void render(App& app, const View& view) final;
 
 protected:
-    // The lit program is vertexShader + fragmentShader (root-relative shader paths).
-    ShadingLab(ShadingStage stage, std::string fragmentShader, std::string vertexShader = kWorldVertexShader);
+    // The lit program is vertexShader + fragmentShader (root-relative shader paths); the
+    // parameters start from `defaults` (the sphere scene's light and material unless a lab's
+    // scene needs its own).
+    ShadingLab(ShadingStage stage, std::string fragmentShader, std::string vertexShader = kWorldVertexShader,
+               const Lighting& defaults = kDefaultLighting);
 
     // The camera `view` starts from: the sphere scene's (scene/sphere_scene.h) unless a lab
     // says otherwise.
@@ -42,6 +46,7 @@ protected:
 
 private:
     ShadingStage stage_;
+    Lighting defaults_;
     std::string fragmentShader_;
     std::string vertexShader_;
     Program* lit_ = nullptr;
