@@ -38,8 +38,8 @@ inline constexpr float kFloorHalfSize = 3.0f;  // the floor: y = 0, |x|, |z| <= 
 inline const glm::vec3 kFloorKd{0.75f, 0.75f, 0.72f};
 inline const std::array<Box, 3> kBoxes = {{
     {{-1.1f, 0.5f, 0.3f}, {0.5f, 0.5f, 0.5f}, {0.80f, 0.45f, 0.25f}},     // the box
-    {{0.7f, 0.95f, -1.3f}, {0.05f, 0.95f, 0.05f}, {0.55f, 0.55f, 0.6f}},  // the pole
-    {{0.7f, 1.95f, -1.3f}, {0.65f, 0.05f, 0.45f}, {0.25f, 0.45f, 0.8f}},  // the sign on it
+    {{0.0f, 0.95f, -0.7f}, {0.05f, 0.95f, 0.05f}, {0.55f, 0.55f, 0.6f}},  // the pole
+    {{0.0f, 1.95f, -0.7f}, {0.65f, 0.05f, 0.45f}, {0.25f, 0.45f, 0.8f}},  // the sign on it
 }};
 inline const Ball kBall{{1.3f, 0.55f, 0.9f}, 0.55f, {0.3f, 0.7f, 0.35f}};
 inline constexpr int kBallSegments = 64, kBallRings = 32;
@@ -58,7 +58,7 @@ inline const glm::vec3 kSceneMax{kFloorHalfSize, 2.0f, kFloorHalfSize};
 inline const glm::vec3 kLightDirection{-0.45f, 1.0f, 0.35f};
 inline constexpr float kDirectionalDistance = 1.0e4f;
 inline constexpr float kDirectionalIrradiance = 1.0f;
-inline const glm::vec3 kSpotPosition{-2.4f, 5.0f, 2.2f};
+inline const glm::vec3 kSpotPosition{-1.8f, 5.5f, 1.8f};
 inline constexpr float kSpotIntensity = 24.0f;
 // The area light of soft shadows: a square of side --set light_size (world units) centred on
 // the spot position, facing the scene's centre (for a directional light: its angular size,
@@ -76,7 +76,7 @@ inline constexpr float kDefaultSlopeBias = 0.0015f;
 // PCF's kernel radius in texels (--set pcf): a (2 kPcfTapsPerSide + 1)^2 grid of taps
 // spread over [-radius, radius]^2 texels around the point.
 inline constexpr float kDefaultPcfRadius = 1.5f;
-inline constexpr int kPcfTapsPerSide = 2;
+inline constexpr int kPcfTapsPerSide = 3;
 // PCSS's blocker search: the same grid over [-kBlockerSearchTexels, +kBlockerSearchTexels]^2.
 inline constexpr float kBlockerSearchTexels = 24.0f;
 
@@ -100,8 +100,8 @@ inline const glm::vec3 kCompareGreen{0.2f, 0.85f, 0.25f};
 inline constexpr PanelLayout kAcneLayout{2, 2};
 inline constexpr float kPeterPanningBias = 0.08f;
 // Seen from the side the pole's shadow falls to (away from the light), so that its foot shows.
-inline const glm::vec3 kAcneEye{2.3f, 1.3f, 0.9f};
-inline const glm::vec3 kAcneTarget{0.9f, 0.1f, -1.4f};
+inline const glm::vec3 kAcneEye{2.0f, 1.1f, -2.4f};
+inline const glm::vec3 kAcneTarget{0.3f, 0.1f, -0.9f};
 // --- resolution: the with_shadows picture at each of kResolutions (aliasing, 走样).
 inline constexpr std::array<int, 4> kResolutions = {64, 256, 1024, 4096};
 inline constexpr PanelLayout kResolutionLayout{2, 2};

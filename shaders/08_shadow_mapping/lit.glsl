@@ -27,6 +27,8 @@ uniform vec3 uPenumbraColour;
 
 out vec4 fragColour;
 
+const float kPcssBiasReach = 4.0;  // texels
+
 float tracedVisibility() {
     return texelFetch(uTracedVisibility, ivec2(gl_FragCoord.xy - uPanelOrigin), 0).r;
 }
@@ -36,6 +38,8 @@ float shadowMapVisibility(vec3 n, vec3 l) {
     // A kernel r texels wide reaches r times as far over a sloped surface: r times the slope bias.
 #if SHADOW_MODE == 2
     float reach = max(1.0, uPcfRadius);
+#elif SHADOW_MODE == 3
+    float reach = kPcssBiasReach;  // a typical penumbra's kernel
 #else
     float reach = 1.0;
 #endif

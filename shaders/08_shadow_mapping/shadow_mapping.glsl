@@ -41,7 +41,7 @@ float slopeScaledBias(vec3 n, vec3 l, float constantBias, float slopeBias) {
 // PCF (percentage-closer filtering): the AVERAGE OF THE SHADOW TESTS (not of the depths) over
 // a (2 kTaps + 1) x (2 kTaps + 1) grid of points spread evenly over [-radius, radius]^2
 // TEXELS around coords.xy (texel size from textureSize); radius 0 is one test.
-const int kTaps = 2;
+const int kTaps = 3;
 float pcf(sampler2D shadowMap, vec3 coords, float bias, float radiusTexels) {
     // TODO
     return shadowTest(shadowMap, coords, bias);  // the starter: one tap, hard

@@ -16,7 +16,7 @@ float slopeScaledBias(vec3 n, vec3 l, float constantBias, float slopeBias) {
     return constantBias + slopeBias * sqrt(1.0 - c * c) / c;
 }
 
-const int kTaps = 2;
+const int kTaps = 3;
 float pcf(sampler2D shadowMap, vec3 coords, float bias, float radiusTexels) {
     vec2 step = radiusTexels / float(kTaps) / vec2(textureSize(shadowMap, 0));
     float lit = 0.0;
