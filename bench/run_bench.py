@@ -194,10 +194,18 @@ def report(backend, results, differences, runs):
     print(f"PNG max channel difference framework vs bare (default run, 0..255): {shown}")
 
 
-GRADING_LABS = ("1", "2", "3", "4", "5", "6", "7")
+GRADING_LABS = ("1", "2", "3", "4", "5", "6", "7", "8")
 GRADING_GOAL_S = 10.0
-# Each lab graded alone, contained: issues 8, 9 and 10's goal for labs 05, 06 and 07 (None: none stated).
-LAB_GOALS_S = {"1": None, "2": None, "3": None, "4": None, "5": 3.0, "6": 3.0, "7": 3.0}
+# Each lab graded alone, contained: issues 8-11's goals for labs 05-08 (None: none stated).
+LAB_GOALS_S = {"1": None, "2": None, "3": None, "4": None, "5": 3.0, "6": 3.0, "7": 3.0, "8": 5.0}
+# Frame times of the newest labs' views at 1280x720 (reference solutions, llvmpipe), with the
+# goals the issues state (ms per frame; None: none stated). Issue 11: >= 30 fps with a 2048^2 map
+# and PCSS; the views that draw PCSS are soft and ray_traced.
+VIEW_FRAMES = 20
+VIEW_GOALS_MS = {
+    "07_bump_mapping": {},
+    "08_shadow_mapping": {"soft": 1000.0 / 30.0, "ray_traced": 1000.0 / 30.0},
+}
 # Issue 7's goal: grading contained is at most this much slower than the grader before it.
 CONTAINMENT_GOAL_RATIO = 1.5
 
@@ -265,6 +273,30 @@ def bench_each_lab(build, runs, env, scratch):
             print(f"  {backend:7s} lab {lab:2s} {m:6.2f} s [{min(walls):.2f}-{max(walls):.2f}]{verdict}")
 
 
+def lab_views(program):
+    done = subprocess.run([program, "--list-views"], stdout=subprocess.PIPE, text=True, timeout=TIMEOUT_S, check=True)
+    return [line.split()[0] for line in done.stdout.splitlines() if line.strip()]
+
+
+def bench_views(build, runs, env, scratch):
+    """Median frame time of every view of labs 07 and 08 at 1280x720, per back-end (the window's
+    size; headless, so no swap): what a student's window costs on this CPU."""
+    print(f"\n== frame times at 1280x720 with the solutions: median of {VIEW_FRAMES} frames, median of {runs} runs ==")
+    for lab, goals in VIEW_GOALS_MS.items():
+        program = os.path.join(build, "bin", lab)
+        if not os.access(program, os.X_OK):
+            continue
+        for backend in BACKENDS:
+            for view in lab_views(program):
+                command = [program, "--headless", "--solution", "--view", view, "--size", "1280x720",
+                           "--frames", str(VIEW_FRAMES), "--out", os.path.join(scratch, "view.png")]
+                frames = [run_once(command, dict(env, SANDBOX_GL=backend))[1]["frame_ms"] for _ in range(runs)]
+                m = median(frames)
+                goal = goals.get(view)
+                verdict = "" if goal is None else f"   goal <= {goal:.1f} ms " + ("met" if m <= goal else "MISSED")
+                print(f"  {backend:7s} {lab} {view:16s} {m:7.1f} ms{verdict}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", required=True, help="the CMake build folder")
@@ -304,6 +336,7 @@ def main():
                 report(backend, results, differences, args.runs)
             bench_grading(build, args.runs, env, scratch, args.baseline_grader)
             bench_each_lab(build, args.runs, env, scratch)
+            bench_views(build, args.runs, env, scratch)
     except RunFailed as error:
         print(f"run_bench: {error}", file=sys.stderr)
         return 1
