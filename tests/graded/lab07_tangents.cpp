@@ -168,7 +168,8 @@ const Mistake kMistakes[] = {
      "your T is t = sumT − (N·sumT) N, not divided by its length: T = t/|t| is a unit vector (TBN is orthonormal)."},
     {Rule::TriangleTangentsNormalised,
      "you normalised each triangle's T (and B) before adding them: tangents.h sums T = f (dv2 E1 − dv1 E2) as it "
-     "is, unnormalised, so that larger triangles count more, and normalises only the vertex's t at the end."},
+     "is, unnormalised: a triangle counts by how far the texture stretches over it, |dP/du|. Only the vertex's t "
+     "is normalised, at the end."},
     {Rule::DvExchanged,
      "your dv1 and dv2 are exchanged: T = f (dv2 E1 − dv1 E2), E1 with the OTHER edge's dv. Solve E1 = du1 T + "
      "dv1 B, E2 = du2 T + dv2 B for T: the first times dv2 minus the second times dv1 leaves det T."},
@@ -420,6 +421,6 @@ GRADED_TEST(Lab07, LabMeshes, 5) {
     expectFormula({conditioned(wall().mesh), conditioned(sphere().mesh), conditioned(mirroredSphere().mesh),
                    conditioned(torus().mesh), conditioned(vase().mesh)},
                   "tangents.h's formula on the meshes the lab draws: T and B of every triangle, summed unnormalised "
-                  "(larger triangles count more), Gram-Schmidt against the vertex normal, w = −1 where "
-                  "cross(N, T)·sumB < 0");
+                  "(each counts by |dP/du|, how far the texture stretches over it), Gram-Schmidt against the vertex "
+                  "normal, w = −1 where cross(N, T)·sumB < 0");
 }
