@@ -69,6 +69,7 @@ protected:
         ShadowFrame frame{lightSettings(app.params()), {}, {}, nullptr};
         const bool spot = view.name == "soft" || view.name == "ray_traced";
         if (spot) frame.settings.type = LightType::Spot;
+        if (view.name == "acne") frame.settings.mapSize = kAcneMapSize;
         frame.lighting = placeLight(lighting, frame.settings);
         frame.light = lightCamera(cameras_, frame.settings, frame.lighting);
         frame.map = &draw_->map(frame.light, frame.settings.mapSize);

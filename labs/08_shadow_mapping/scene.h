@@ -34,10 +34,12 @@ struct Ball {
     float radius;
     glm::vec3 kd;
 };
-inline constexpr float kFloorHalfSize = 3.0f;  // the floor: y = 0, |x|, |z| <= this, facing +y
+inline constexpr float kFloorHalfSize = 3.0f;
+// An object of this kd takes the parameters' kd and ka (--set kd, ka).
+inline const glm::vec3 kParameterKd{-1.0f};  // the floor: y = 0, |x|, |z| <= this, facing +y
 inline const glm::vec3 kFloorKd{0.75f, 0.75f, 0.72f};
 inline const std::array<Box, 3> kBoxes = {{
-    {{-1.1f, 0.5f, 0.3f}, {0.5f, 0.5f, 0.5f}, {0.80f, 0.45f, 0.25f}},     // the box
+    {{-1.1f, 0.5f, 0.3f}, {0.5f, 0.5f, 0.5f}, kParameterKd},              // the box
     {{0.0f, 0.95f, -0.7f}, {0.05f, 0.95f, 0.05f}, {0.55f, 0.55f, 0.6f}},  // the pole
     {{0.0f, 1.95f, -0.7f}, {0.65f, 0.05f, 0.45f}, {0.25f, 0.45f, 0.8f}},  // the sign on it
 }};
@@ -46,39 +48,43 @@ inline constexpr int kBallSegments = 64, kBallRings = 32;
 // The scene's bounding box (world space), what the light camera is fitted around.
 inline const glm::vec3 kSceneMin{-kFloorHalfSize, 0.0f, -kFloorHalfSize};
 inline const glm::vec3 kSceneMax{kFloorHalfSize, 2.0f, kFloorHalfSize};
-// Every object's specular part: the parameters' ks and p (the lab 03 defaults).
+// Every object's specular part is the parameters' ks and p (the lab 03 defaults); the box's kd
+// and ka are the parameters' too, every other object's ka its kd.
 
 // ---- the light (--set light_type=directional | spot)
 // directional: from the direction kLightDirection (towards the light, --set light_dir), one
 // intensity everywhere: a point light kDirectionalDistance away along it, with the intensity
 // kDirectionalIrradiance * distance^2 (so that I / r^2 is kDirectionalIrradiance where the
-// scene is). Its light camera is orthographic.
-// spot: a point light at kSpotPosition (--set light_pos), intensity --set I; its light camera
-// is perspective, looking at the scene's centre.
+// scene is; --set I does not change it). Its light camera is orthographic.
+// spot: a point light at --set light (default kSpotPosition), intensity --set I; its light
+// camera is perspective, looking at the scene's centre. The soft and ray_traced views always
+// use the spot light.
 inline const glm::vec3 kLightDirection{-0.45f, 1.0f, 0.35f};
 inline constexpr float kDirectionalDistance = 1.0e4f;
 inline constexpr float kDirectionalIrradiance = 1.0f;
 inline const glm::vec3 kSpotPosition{-1.8f, 5.5f, 1.8f};
 inline constexpr float kSpotIntensity = 24.0f;
 // The area light of soft shadows: a square of side --set light_size (world units) centred on
-// the spot position, facing the scene's centre (for a directional light: its angular size,
-// light_size / kLightSizeDistance radians). 0: a point light, hard shadows only.
+// the spot position, facing the scene's centre. 0: a point light, hard shadows only.
 inline constexpr float kDefaultLightSize = 0.6f;
-inline constexpr float kLightSizeDistance = 6.0f;
 
 // ---- the shadow map (pass 1, 阴影图生成阶段): the depth of the scene from the light, a
 // --set map_size square, 24-bit depth, nearest, clamp to border (depth 1 outside: lit).
 inline constexpr int kDefaultMapSize = 2048;
 // The bias (--set bias, in shadow-map depth, [0, 1]) and the slope-scaled bias (--set
 // slope_bias, times tan of the angle between n and l): slopeScaledBias() in the student's file.
+// slope_bias is for a kBiasMapSize map: a map n texels wide has texels kBiasMapSize / n times
+// as large, over which a slope rises as much more, so the lab scales the slope part by that.
 inline constexpr float kDefaultBias = 0.0015f;
 inline constexpr float kDefaultSlopeBias = 0.0015f;
+inline constexpr int kBiasMapSize = 2048;
 // PCF's kernel radius in texels (--set pcf): a (2 kPcfTapsPerSide + 1)^2 grid of taps
 // spread over [-radius, radius]^2 texels around the point.
 inline constexpr float kDefaultPcfRadius = 1.5f;
 inline constexpr int kPcfTapsPerSide = 3;
-// PCSS's blocker search: the same grid over [-kBlockerSearchTexels, +kBlockerSearchTexels]^2.
-inline constexpr float kBlockerSearchTexels = 24.0f;
+// PCSS: lightSizeTexels is HALF the light's side in texels at the near plane (the kernel's
+// radius is half the penumbra it spans); the blocker search's radius is where blockers can be
+// seen from the receiver: lightSizeTexels (dR - near) / dR (lit.glsl).
 
 // ---- the camera
 inline const glm::vec3 kEye{3.6f, 3.4f, 4.8f};
@@ -94,10 +100,12 @@ inline const glm::vec3 kTarget{0.0f, 0.5f, -0.2f};
 //     scene unshadowed where not (the shadow).
 // --- result: the final picture, PCF with the --set pcf kernel.
 inline const glm::vec3 kCompareGreen{0.2f, 0.85f, 0.25f};
-// --- acne: bias 0 (shadow acne), the constant bias, the slope-scaled bias, and
+// --- acne: with a kAcneMapSize map (large texels, so that the slope matters): bias 0 (shadow
+//     acne), the constant bias, the slope-scaled bias, and
 //     kPeterPanningBias (too large: the shadow leaves the pole's foot, peter panning), closer
 //     to the pole (kAcneEye).
 inline constexpr PanelLayout kAcneLayout{2, 2};
+inline constexpr int kAcneMapSize = 512;
 inline constexpr float kPeterPanningBias = 0.08f;
 // Seen from the side the pole's shadow falls to (away from the light), so that its foot shows.
 inline const glm::vec3 kAcneEye{2.0f, 1.1f, -2.4f};

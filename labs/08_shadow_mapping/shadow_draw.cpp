@@ -37,10 +37,10 @@ glm::vec2 nearFar(const glm::mat4& projection) {
     return {b / (a - 1.0f), b / (a + 1.0f)};
 }
 
-// The light's size in texels of the map at the light camera's near plane (PCSS).
-float lightSizeTexels(const LightCamera& light, float size, int mapSize) {
+// Half the light's side in texels of the map at the light camera's near plane (PCSS, scene.h).
+float lightHalfSizeTexels(const LightCamera& light, float size, int mapSize) {
     const float nearWidth = 2.0f * nearFar(light.projection).x / light.projection[0][0];
-    return size / nearWidth * float(mapSize);
+    return 0.5f * size / nearWidth * float(mapSize);
 }
 
 bool isPerspective(const glm::mat4& projection) { return projection[2][3] != 0.0f; }
@@ -77,7 +77,7 @@ void ShadowDraw::drawObjects(const sandbox::Program& program, const sandbox::sce
     for (size_t i = 0; i < objects_.size(); ++i) {
         if (lighting) {
             sandbox::scene::Lighting own = *lighting;
-            own.material.kd = own.material.ka = objects_[i].kd;
+            if (objects_[i].kd != kParameterKd) own.material.kd = own.material.ka = objects_[i].kd;
             sandbox::scene::setLighting(program, own);
         }
         setIfUsed(program, "uObject", float(i));
@@ -136,12 +136,11 @@ void ShadowDraw::lit(const Eye& eye, const sandbox::scene::Panel& panel, const S
     const bool none = options.biasMode == BiasMode::None;
     setIfUsed(program, "uBias", none ? 0.0f : options.bias);
     setIfUsed(program, "uSlopeScaled", options.biasMode == BiasMode::SlopeScaled);
-    setIfUsed(program, "uSlopeBias", frame.settings.slopeBias);
+    const int mapSize = frame.map ? frame.map->width() : kBiasMapSize;
+    setIfUsed(program, "uSlopeBias", frame.settings.slopeBias * float(kBiasMapSize) / float(mapSize));
     setIfUsed(program, "uPcfRadius", options.pcfRadius);
-    setIfUsed(program, "uSearchTexels", kBlockerSearchTexels);
-    const int mapSize = frame.map ? frame.map->width() : 1;
     setIfUsed(program, "uLightSizeTexels", isPerspective(frame.light.projection)
-                                               ? lightSizeTexels(frame.light, options.lightSize, mapSize) : 0.0f);
+                                               ? lightHalfSizeTexels(frame.light, options.lightSize, mapSize) : 0.0f);
     setIfUsed(program, "uLightNearFar", nearFar(frame.light.projection));
     setIfUsed(program, "uMarkPenumbra", options.markPenumbra);
     setIfUsed(program, "uUmbraColour", kUmbraColour);
@@ -158,7 +157,7 @@ void ShadowDraw::compare(const Eye& eye, const ShadowFrame& frame) const {
     setIfUsed(compare_, "uShadowMap", kShadowUnit);
     setIfUsed(compare_, "uBias", frame.settings.biasMode == BiasMode::None ? 0.0f : frame.settings.bias);
     setIfUsed(compare_, "uSlopeScaled", frame.settings.biasMode == BiasMode::SlopeScaled);
-    setIfUsed(compare_, "uSlopeBias", frame.settings.slopeBias);
+    setIfUsed(compare_, "uSlopeBias", frame.settings.slopeBias * float(kBiasMapSize) / float(frame.map->width()));
     setIfUsed(compare_, "uCompareGreen", kCompareGreen);
     drawObjects(compare_, &frame.lighting);
 }

@@ -13,11 +13,10 @@ in vec4 vLightClip;
 
 uniform sampler2D uShadowMap;
 uniform float uBias;            // shadow-map depth
-uniform float uSlopeBias;       // times tan(theta), when uSlopeScaled
+uniform float uSlopeBias;       // times tan(theta), when uSlopeScaled (already scaled to the map's texels)
 uniform bool uSlopeScaled;
 uniform float uPcfRadius;       // texels
-uniform float uSearchTexels;    // PCSS's blocker search
-uniform float uLightSizeTexels; // PCSS: the light's size in texels at the near plane
+uniform float uLightSizeTexels; // PCSS: half the light's side in texels at the near plane
 uniform vec2 uLightNearFar;     // PCSS: the spot light camera's planes
 uniform sampler2D uTracedVisibility;  // modes 4, 5: V per pixel of the panel
 uniform vec2 uPanelOrigin;            // the panel's bottom-left pixel
@@ -38,7 +37,7 @@ float shadowMapVisibility(vec3 n, vec3 l) {
     // A kernel r texels wide reaches r times as far over a sloped surface: r times the slope bias.
 #if SHADOW_MODE == 2
     float reach = max(1.0, uPcfRadius);
-#elif SHADOW_MODE == 3
+#elif SHADOW_MODE == 3 || SHADOW_MODE == 5
     float reach = kPcssBiasReach;  // a typical penumbra's kernel
 #else
     float reach = 1.0;
@@ -49,7 +48,10 @@ float shadowMapVisibility(vec3 n, vec3 l) {
 #elif SHADOW_MODE == 2
     return pcf(uShadowMap, coords, bias, uPcfRadius);
 #else
-    return pcss(uShadowMap, coords, bias, uSearchTexels, uLightSizeTexels, uLightNearFar);
+    // The blockers a receiver at dR can see of the light lie within this radius.
+    float dR = lightDistance(coords.z, uLightNearFar);
+    float search = uLightSizeTexels * (dR - uLightNearFar.x) / dR;
+    return pcss(uShadowMap, coords, bias, search, uLightSizeTexels, uLightNearFar);
 #endif
 }
 

@@ -1,6 +1,6 @@
 // Lab 08 — 阴影贴图 Shadow mapping: is this point seen by the light?
-// YOUR FILE: fill in the seven TODOs. The shaders that call them are given (lit.frag,
-// compare.frag, depth.vert).
+// YOUR FILE: fill in the seven TODOs. The shaders that call them are given (lit.glsl and its
+// lit_*.frag stage files, compare.frag).
 //
 // The key idea: a point NOT in shadow is seen both by the light and by the camera. Pass 1
 // rendered the scene's depth from the light into the shadow map; here, in pass 2, each point
@@ -68,8 +68,9 @@ float penumbraWidth(float dReceiver, float dBlocker, float lightSize) {
 // the planes nearFar): dR = lightDistance(coords.z, nearFar) (light_depth.glsl: map depths are
 // not distances); the blocker search over searchTexels; no blocker: lit (1); else the blocker's
 // distance dB, and PCF with the radius penumbraWidth(dR, dB, lightSizeTexels) * nearFar.x / dR
-// texels (the light's size is measured in texels at the near plane; a texel there covers
-// dR / near times as much at the receiver).
+// texels. lightSizeTexels is HALF the light's side, in texels at the near plane: the kernel's
+// radius is half the penumbra it spans, and a texel at the near plane covers dR / near times
+// as much at the receiver.
 float pcss(sampler2D shadowMap, vec3 coords, float bias, float searchTexels, float lightSizeTexels, vec2 nearFar) {
     // TODO
     return pcf(shadowMap, coords, bias, 0.0);  // the starter: hard
