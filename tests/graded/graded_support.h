@@ -2,15 +2,33 @@
 // What every lab's graded tests do alike: run the student's GLSL, fail with the student's feedback alone, compare a view with the reference.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 #include "core/paths.h"
+#include "graded_random.h"
 #include "harness.h"
 
 namespace graded {
+
+// One test texture per size, sampler name(i) for the i-th, every channel of every texel (alpha
+// too) a random 8-bit level.
+inline std::vector<grading::GpuTexture> randomTextures(Random& random, const std::vector<glm::ivec2>& sizes,
+                                                       const std::function<std::string(size_t)>& name,
+                                                       grading::TexelFilter filter) {
+    constexpr int kLevels = 256;
+    std::vector<grading::GpuTexture> textures;
+    for (size_t i = 0; i < sizes.size(); ++i) {
+        grading::GpuTexture texture{name(i), sandbox::Image(sizes[i].x, sizes[i].y), filter};
+        for (std::uint8_t& level : texture.image.pixels) level = std::uint8_t(random.index(kLevels));
+        textures.push_back(std::move(texture));
+    }
+    return textures;
+}
 
 // Fails with the result's message alone, the student's feedback (without GoogleTest's
 // "Value of:"), then `more`.

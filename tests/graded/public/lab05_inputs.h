@@ -13,6 +13,7 @@
 
 #include "05_texture_mapping/scene.h"
 #include "graded_random.h"
+#include "graded_support.h"
 #include "harness.h"
 
 namespace lab05 {
@@ -41,13 +42,7 @@ inline std::string samplerName(size_t texture) { return "uTexture" + std::to_str
 
 // One texture per kTextureSizes, every channel (alpha too) a random level.
 inline std::vector<GpuTexture> makeTextures(graded::Random& random, TexelFilter filter) {
-    std::vector<GpuTexture> textures;
-    for (size_t t = 0; t < kTextureSizes.size(); ++t) {
-        GpuTexture texture{samplerName(t), sandbox::Image(kTextureSizes[t].x, kTextureSizes[t].y), filter};
-        for (std::uint8_t& level : texture.image.pixels) level = std::uint8_t(random.index(kMaxLevel + 1));
-        textures.push_back(std::move(texture));
-    }
-    return textures;
+    return graded::randomTextures(random, {kTextureSizes.begin(), kTextureSizes.end()}, samplerName, filter);
 }
 
 // A case: in0 = (u, v, the texture's index, 0).
