@@ -530,6 +530,7 @@ GRADED_TEST(Lab07, NormalMapShowsTheBumps, 1) {
     constexpr int kLevels = 24;
     constexpr float kAllowedShare = 0.1f;
     constexpr int kClearLevels = 2;  // a pixel this close to the background colour shows nothing
+    constexpr int kLeastRange = 24;  // of r + g + b over a lit sphere: it is hundreds
     const sandbox::Image image = studentView("normal_map");
     const auto panel = [&](int i) {
         return sandbox::scene::panelAt(bm::kNormalMapLayout, image.width, image.height, i);
@@ -537,6 +538,7 @@ GRADED_TEST(Lab07, NormalMapShowsTheBumps, 1) {
     const sandbox::scene::Panel bumped = panel(1), mapped = panel(2);
     const glm::ivec3 background(glm::round(sandbox::scene::kClearColour * float(kMaxLevel)));
     int pixels = 0, wrong = 0, most = kLevels;
+    int darkest = 3 * kMaxLevel, brightest = 0;  // r + g + b of the bump-mapped sphere
     glm::ivec2 example(-1);
     for (int y = 0; y < bumped.height; ++y)
         for (int x = 0; x < bumped.width; ++x) {
@@ -545,11 +547,22 @@ GRADED_TEST(Lab07, NormalMapShowsTheBumps, 1) {
             const glm::ivec3 fromBackground = glm::abs(b - background), off = glm::abs(b - m);
             if (std::max({fromBackground.x, fromBackground.y, fromBackground.z}) <= kClearLevels) continue;
             ++pixels;
+            darkest = std::min(darkest, b.x + b.y + b.z), brightest = std::max(brightest, b.x + b.y + b.z);
             const int largest = std::max({off.x, off.y, off.z});
             if (largest <= kLevels) continue;
             ++wrong;
             if (largest > most) most = largest, example = {x, y};
         }
+    // Two unlit spheres look alike too, but show nothing.
+    if (brightest - darkest < kLeastRange) {
+        ADD_FAILURE() << "Normal maps: in the normal_map view the bump-mapped sphere is one flat colour (r + g + b "
+                      << darkest << " to " << brightest << "), unlit: its normals are not numbers (NaN), as "
+                      << "normalize() of a zero vector gives. A zero tangent does (in ./sandbox check the tangents "
+                         "are your computeTangents', the lab's C++ part), and so does a zero vector in your "
+                         "tangentFrame or bumpNormal.\n"
+                      << graded::compareWithReference(kLab, "normal_map");
+        return;
+    }
     if (wrong <= kAllowedShare * float(pixels)) return;
     const auto at = [&](const sandbox::scene::Panel& p) { return glm::ivec2(p.x, p.y) + example; };
     ADD_FAILURE()
