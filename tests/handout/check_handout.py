@@ -177,6 +177,9 @@ def main():
         # its C++ cube faces) passes.
         starter_then_correct(args.root, handout, "06_environment_mapping", ["shaders/06_environment_mapping/environment.glsl"],
                              ["cube_from_latlong.cpp"])
+        # Lab 07: its views need the student's tangents too (the handout's worker renders with them).
+        starter_then_correct(args.root, handout, "07_bump_mapping", ["shaders/07_bump_mapping/bump_mapping.glsl"],
+                             ["tangents.cpp"])
     finally:
         shutil.rmtree(work, ignore_errors=True)
     print(f"{len(failures)} failed" if failures else "handout checks passed")
