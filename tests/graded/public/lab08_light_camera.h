@@ -82,10 +82,10 @@ inline float lengthOfHalfDiagonal(const vec3& lo, const vec3& hi) { return 0.5f 
 inline const glm::vec2 kSideways{0.6f, 0.8f};  // unit
 inline vec3 unitWithZ(float z) { return vec3(std::sqrt(1.0f - z * z) * kSideways, z); }
 
-struct Box {
+struct RandomBox {
     vec3 centre, half;
 };
-inline Box randomBox(graded::Random& random) {
+inline RandomBox randomBox(graded::Random& random) {
     const vec3 centre = random.point(kBoxCentreExtent);
     return {centre, {random.logUniform(kMinHalfSize, kMaxHalfSize), random.logUniform(kMinHalfSize, kMaxHalfSize),
                      random.logUniform(kMinHalfSize, kMaxHalfSize)}};
@@ -109,7 +109,7 @@ inline std::vector<Case> makeDirectionalCases() {
     };
     graded::Random random(kSeed, graded::Random::Floats::Bits, graded::Random::Units::Angles);
     for (int i = 0; i < kRandomCases; ++i) {
-        const Box box = randomBox(random);
+        const RandomBox box = randomBox(random);
         vec3 towards = random.unit() * random.logUniform(kMinDirectionLength, kMaxDirectionLength);
         const bool upwards = i % 2 == 0;  // as the lab's light always is
         if (upwards) towards.y = std::abs(towards.y);
@@ -134,7 +134,7 @@ inline std::vector<Case> makeSpotCases() {
     };
     graded::Random random(kSeed + 1, graded::Random::Floats::Bits, graded::Random::Units::Angles);
     for (int i = 0; i < kRandomCases; ++i) {
-        const Box box = randomBox(random);
+        const RandomBox box = randomBox(random);
         const float distance = random.uniform(kMinSpotDistance, kMaxSpotDistance) * glm::length(box.half);
         cases.push_back({box.centre + distance * random.unit(), box.centre - box.half, box.centre + box.half,
                          "a random box and light outside it"});
