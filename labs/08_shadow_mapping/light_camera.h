@@ -26,7 +26,8 @@ inline constexpr float kUpSwitch = 0.99f;
 //         corner inside the clip volume, and the box's outline touching all four sides.
 LightCamera directionalLightCamera(glm::vec3 towardsLight, glm::vec3 sceneMin, glm::vec3 sceneMax);
 
-// A spot light at `position`, outside the box, looking at the box's centre:
+// A spot light at `position`, outside the box's bounding sphere (so every corner is in front of
+// it), looking at the box's centre:
 //   view: glm::lookAt(position, centre, up);
 //   projection: glm::perspective(fovY, 1, near, far), square: fovY = 2 atan(t), t the largest
 //         of |x / z| and |y / z| over the 8 corners in light view (every corner inside the

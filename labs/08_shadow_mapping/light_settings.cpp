@@ -74,6 +74,10 @@ sandbox::scene::Lighting placeLight(sandbox::scene::Lighting lighting, const Lig
 LightCamera lightCamera(const LightCameraFunctions& functions, const LightSettings& settings,
                         const sandbox::scene::Lighting& placed) {
     if (settings.type == LightType::Directional) return functions.directional(settings.towardsLight, kSceneMin, kSceneMax);
+    const float radius = 0.5f * glm::length(kSceneMax - kSceneMin);
+    if (!(glm::distance(placed.light.position, kSceneCentre) > radius))
+        invalid("light", "the spot light must be outside the scene's bounding sphere (farther than " +
+                             std::to_string(radius) + " from its centre)");
     return functions.spot(placed.light.position, kSceneMin, kSceneMax);
 }
 

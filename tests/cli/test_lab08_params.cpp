@@ -39,6 +39,7 @@ TEST(Lab08Params, BadValuesNameTheParameter) {
     expectUsageError(render(dir, {"bias_mode=big"}), "bias_mode", "none, constant or slope");
     expectUsageError(render(dir, {"bias=-1"}), "bias", "0 or more");
     expectUsageError(render(dir, {"light_size=-0.5"}), "light_size", "0 or more");
+    expectUsageError(render(dir, {"light=0,1,0"}, "soft"), "light", "outside the scene's bounding sphere");
 }
 
 TEST(Lab08Params, TheSpotLightAndASmallMapRender) {
