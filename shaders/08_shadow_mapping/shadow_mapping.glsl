@@ -67,9 +67,11 @@ float penumbraWidth(float dReceiver, float dBlocker, float lightSize) {
 // PCSS (percentage-closer soft shadows), for the spot light (a perspective light camera with
 // the planes nearFar): dR = lightDistance(coords.z, nearFar) (light_depth.glsl: map depths are
 // not distances); the blocker search over searchTexels; no blocker: lit (1); else the blocker's
-// distance dB, and PCF with the radius penumbraWidth(dR, dB, lightSizeTexels) * nearFar.x / dR
-// texels (the light's size is measured in texels at the near plane; a texel there covers
-// dR / near times as much at the receiver).
+// distance dB, and PCF with the radius kPenumbraToRadius * penumbraWidth(dR, dB, lightSizeTexels)
+// * nearFar.x / dR texels: w is the penumbra's whole width, and PCF of radius r blends over
+// 2 r (from -r to r); the light's size is measured in texels at the near plane, and a texel
+// there covers dR / near times as much at the receiver.
+const float kPenumbraToRadius = 0.5;
 float pcss(sampler2D shadowMap, vec3 coords, float bias, float searchTexels, float lightSizeTexels, vec2 nearFar) {
     // TODO
     return pcf(shadowMap, coords, bias, 0.0);  // the starter: hard

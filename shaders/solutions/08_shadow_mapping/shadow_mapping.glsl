@@ -45,9 +45,10 @@ float penumbraWidth(float dReceiver, float dBlocker, float lightSize) {
     return (dReceiver - dBlocker) * lightSize / dBlocker;
 }
 
+const float kPenumbraToRadius = 0.5;
 float pcss(sampler2D shadowMap, vec3 coords, float bias, float searchTexels, float lightSizeTexels, vec2 nearFar) {
     float blocker = blockerDepth(shadowMap, coords, bias, searchTexels);
     if (blocker < 0.0) return 1.0;
     float dR = lightDistance(coords.z, nearFar), dB = lightDistance(blocker, nearFar);
-    return pcf(shadowMap, coords, bias, penumbraWidth(dR, dB, lightSizeTexels) * nearFar.x / dR);
+    return pcf(shadowMap, coords, bias, kPenumbraToRadius * penumbraWidth(dR, dB, lightSizeTexels) * nearFar.x / dR);
 }
