@@ -71,6 +71,17 @@ private:
     glm::mat4 toWorld_;
 };
 
+// Where the ray through the centre of pixel (x, y) of a width x height viewport crosses the
+// plane y = 0, if it does: toWorld is the inverse of the viewport's projection * view (world space).
+inline std::optional<glm::vec3> pixelRayOnGround(const glm::mat4& toWorld, int width, int height, int x, int y) {
+    const glm::vec2 ndc{2.0f * (float(x) + 0.5f) / float(width) - 1.0f, 2.0f * (float(y) + 0.5f) / float(height) - 1.0f};
+    const glm::vec4 nearPoint = toWorld * glm::vec4(ndc, -1.0f, 1.0f);
+    const glm::vec4 farPoint = toWorld * glm::vec4(ndc, 1.0f, 1.0f);
+    const glm::vec3 from = glm::vec3(nearPoint) / nearPoint.w, to = glm::vec3(farPoint) / farPoint.w;
+    if (from.y * to.y > 0.0f) return std::nullopt;  // the ray does not cross y = 0
+    return from + (to - from) * (from.y / (from.y - to.y));
+}
+
 // A pixel's 8-bit colour.
 inline glm::ivec3 rgb(const sandbox::Image& image, int x, int y) { return glm::ivec3(glm::u8vec3(image.at(x, y))); }
 inline std::string str(const glm::ivec3& c) {

@@ -14,6 +14,7 @@
 #include "harness.h"
 #include "image/image.h"
 #include "public/lab05_inputs.h"
+#include "render_pixels.h"
 #include "scene/camera_uniforms.h"
 
 namespace lab05 {
@@ -54,14 +55,8 @@ public:
 
     // Where the ray through the centre of panel pixel (x, y) meets the floor, if it does.
     std::optional<glm::vec3> at(int x, int y) const {
-        const glm::vec2 ndc{2.0f * (float(x) + 0.5f) / float(panel_.width) - 1.0f,
-                            2.0f * (float(y) + 0.5f) / float(panel_.height) - 1.0f};
-        const glm::vec4 nearPoint = toWorld_ * glm::vec4(ndc, -1.0f, 1.0f);
-        const glm::vec4 farPoint = toWorld_ * glm::vec4(ndc, 1.0f, 1.0f);
-        const glm::vec3 from = glm::vec3(nearPoint) / nearPoint.w, to = glm::vec3(farPoint) / farPoint.w;
-        if (from.y * to.y > 0.0f) return std::nullopt;  // the ray does not cross y = 0
-        const glm::vec3 p = from + (to - from) * (from.y / (from.y - to.y));
-        const bool onFloor = std::abs(p.x) < tm::kFloorHalfWidth && p.z < tm::kFloorNear && p.z > tm::kFloorFar;
+        const std::optional<glm::vec3> p = graded::pixelRayOnGround(toWorld_, panel_.width, panel_.height, x, y);
+        const bool onFloor = p && std::abs(p->x) < tm::kFloorHalfWidth && p->z < tm::kFloorNear && p->z > tm::kFloorFar;
         if (!onFloor) return std::nullopt;
         return p;
     }
