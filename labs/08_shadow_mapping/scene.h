@@ -82,9 +82,9 @@ inline constexpr int kBiasMapSize = 2048;
 // spread over [-radius, radius]^2 texels around the point.
 inline constexpr float kDefaultPcfRadius = 1.5f;
 inline constexpr int kPcfTapsPerSide = 3;
-// PCSS: lightSizeTexels is HALF the light's side in texels at the near plane (the kernel's
-// radius is half the penumbra it spans); the blocker search's radius is where blockers can be
-// seen from the receiver: lightSizeTexels (dR - near) / dR (lit.glsl).
+// PCSS: the light's side in texels at the near plane (lightSizeTexels); the blocker search's
+// radius is where a blocker can hide part of the light from the receiver at dR: half of
+// lightSizeTexels (dR - near) / dR (lit.glsl).
 
 // ---- the camera
 inline const glm::vec3 kEye{3.6f, 3.4f, 4.8f};

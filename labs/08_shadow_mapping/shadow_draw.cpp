@@ -37,10 +37,10 @@ glm::vec2 nearFar(const glm::mat4& projection) {
     return {b / (a - 1.0f), b / (a + 1.0f)};
 }
 
-// Half the light's side in texels of the map at the light camera's near plane (PCSS, scene.h).
-float lightHalfSizeTexels(const LightCamera& light, float size, int mapSize) {
+// The light's side in texels of the map at the light camera's near plane (PCSS).
+float lightSizeTexels(const LightCamera& light, float size, int mapSize) {
     const float nearWidth = 2.0f * nearFar(light.projection).x / light.projection[0][0];
-    return 0.5f * size / nearWidth * float(mapSize);
+    return size / nearWidth * float(mapSize);
 }
 
 bool isPerspective(const glm::mat4& projection) { return projection[2][3] != 0.0f; }
@@ -140,7 +140,7 @@ void ShadowDraw::lit(const Eye& eye, const sandbox::scene::Panel& panel, const S
     setIfUsed(program, "uSlopeBias", frame.settings.slopeBias * float(kBiasMapSize) / float(mapSize));
     setIfUsed(program, "uPcfRadius", options.pcfRadius);
     setIfUsed(program, "uLightSizeTexels", isPerspective(frame.light.projection)
-                                               ? lightHalfSizeTexels(frame.light, options.lightSize, mapSize) : 0.0f);
+                                               ? lightSizeTexels(frame.light, options.lightSize, mapSize) : 0.0f);
     setIfUsed(program, "uLightNearFar", nearFar(frame.light.projection));
     setIfUsed(program, "uMarkPenumbra", options.markPenumbra);
     setIfUsed(program, "uUmbraColour", kUmbraColour);

@@ -16,7 +16,7 @@ uniform float uBias;            // shadow-map depth
 uniform float uSlopeBias;       // times tan(theta), when uSlopeScaled (already scaled to the map's texels)
 uniform bool uSlopeScaled;
 uniform float uPcfRadius;       // texels
-uniform float uLightSizeTexels; // PCSS: half the light's side in texels at the near plane
+uniform float uLightSizeTexels; // PCSS: the light's side in texels at the near plane
 uniform vec2 uLightNearFar;     // PCSS: the spot light camera's planes
 uniform sampler2D uTracedVisibility;  // modes 4, 5: V per pixel of the panel
 uniform vec2 uPanelOrigin;            // the panel's bottom-left pixel
@@ -48,9 +48,10 @@ float shadowMapVisibility(vec3 n, vec3 l) {
 #elif SHADOW_MODE == 2
     return pcf(uShadowMap, coords, bias, uPcfRadius);
 #else
-    // The blockers a receiver at dR can see of the light lie within this radius.
+    // The blockers that hide part of the light from a receiver at dR lie within this radius:
+    // the cone from the receiver to the light's edges, where it meets the near plane.
     float dR = lightDistance(coords.z, uLightNearFar);
-    float search = uLightSizeTexels * (dR - uLightNearFar.x) / dR;
+    float search = 0.5 * uLightSizeTexels * (dR - uLightNearFar.x) / dR;
     return pcss(uShadowMap, coords, bias, search, uLightSizeTexels, uLightNearFar);
 #endif
 }
