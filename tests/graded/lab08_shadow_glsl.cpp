@@ -74,7 +74,7 @@ constexpr float kBlockerChance = 0.5f;
 // Every tap inside the map (its GL_REPEAT is not the lab's border): coords.xy this far from its sides.
 constexpr float kRandomMapMargin = 0.15f, kBlockMapMargin = 0.3f;
 constexpr float kMaxPcfRadius = 6.5f, kZeroRadiusChance = 0.1f;
-constexpr float kMaxSearch = sm::kBlockerSearchTexels, kMaxLightSizeTexels = 40.0f;
+constexpr float kMaxSearch = 24.0f, kMaxLightSizeTexels = 40.0f;  // texels, as the lab's views pass
 constexpr float kMaxBias = 0.02f, kMaxZ = 1.25f;  // z beyond the far plane too
 
 glm::vec2 inside(graded::Random& random, float margin) {

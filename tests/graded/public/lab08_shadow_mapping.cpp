@@ -454,7 +454,7 @@ GRADED_TEST(Lab08, PcssPenumbraGrowsLinearly, 3) {
     // penumbra, w near / dR texels wide (w = (dR - dB) L / dB at the receiver, PCF's radius half
     // of it): it grows linearly with (dR - dB) / dB and with the light's size L. A point light
     // (L = 0) gives a hard edge. The width is measured where 0 < V < 1 on a scan across the edge.
-    constexpr float kSearchTexels = sm::kBlockerSearchTexels;
+    constexpr float kSearchTexels = 24.0f;  // the blocker search: wide enough to reach every edge the scan crosses
     constexpr float kScanReach = 20.0f, kScanStep = 0.05f;  // texels
     constexpr float kWidthTolerance = 0.05f;                // relative
     constexpr float kWidthFloor = 2.0f * kScanStep;         // texels: the scan's own resolution
