@@ -180,6 +180,9 @@ def main():
         # Lab 07: its views need the student's tangents too (the handout's worker renders with them).
         starter_then_correct(args.root, handout, "07_bump_mapping", ["shaders/07_bump_mapping/bump_mapping.glsl"],
                              ["tangents.cpp"])
+        # Lab 08: its views use the student's light camera in a handout.
+        starter_then_correct(args.root, handout, "08_shadow_mapping", ["shaders/08_shadow_mapping/shadow_mapping.glsl"],
+                             ["light_camera.cpp"])
     finally:
         shutil.rmtree(work, ignore_errors=True)
     print(f"{len(failures)} failed" if failures else "handout checks passed")

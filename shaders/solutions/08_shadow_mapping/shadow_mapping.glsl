@@ -29,16 +29,16 @@ float pcf(sampler2D shadowMap, vec3 coords, float bias, float radiusTexels) {
 float blockerDepth(sampler2D shadowMap, vec3 coords, float bias, float radiusTexels) {
     vec2 step = radiusTexels / float(kTaps) / vec2(textureSize(shadowMap, 0));
     float sum = 0.0;
-    int count = 0;
+    int blockers = 0;
     for (int i = -kTaps; i <= kTaps; ++i)
         for (int j = -kTaps; j <= kTaps; ++j) {
             float d = texture(shadowMap, coords.xy + vec2(i, j) * step).r;
             if (d < coords.z - bias) {
                 sum += d;
-                ++count;
+                ++blockers;
             }
         }
-    return count == 0 ? -1.0 : sum / float(count);
+    return blockers == 0 ? -1.0 : sum / float(blockers);
 }
 
 float penumbraWidth(float dReceiver, float dBlocker, float lightSize) {
