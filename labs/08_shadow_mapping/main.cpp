@@ -99,7 +99,7 @@ protected:
             else if (view.name == "light_depth") return draw_->lightDepth(p, frame);
             else if (view.name == "compare") return draw_->compare(eye(p), frame);
             else if (view.name == "result") options.shadows = Shadows::Pcf;
-            else if (view.name == "acne") acnePanel(i, frame, options);
+            else if (view.name == "acne") acnePanel(i, options);
             else if (view.name == "resolution") panelFrame.map = maps[size_t(i)];
             else if (view.name == "soft") softPanel(i, options);
             else if (view.name == "ray_traced") options.shadows = i == 0 ? Shadows::Traced : i == 1 ? Shadows::Pcss : Shadows::Difference;
@@ -108,11 +108,10 @@ protected:
     }
 
 private:
-    static void acnePanel(int i, const ShadowFrame& frame, LitOptions& options) {
+    static void acnePanel(int i, LitOptions& options) {
         const BiasMode modes[] = {BiasMode::None, BiasMode::Constant, BiasMode::SlopeScaled, BiasMode::Constant};
         options.biasMode = modes[i];
         if (i == 3) options.bias = kPeterPanningBias;
-        (void)frame;
     }
     static void softPanel(int i, LitOptions& options) {
         const Shadows modes[] = {Shadows::Hard, Shadows::Pcf, Shadows::Pcf, Shadows::Pcss, Shadows::Traced, Shadows::Pcss};
