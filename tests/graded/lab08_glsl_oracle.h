@@ -42,12 +42,12 @@ inline float pcf(const DepthMap& map, const glm::vec3& coords, float bias, float
 // The average depth of the grid's texels nearer than coords.z - bias; kNoBlocker where none is.
 inline float blockerDepth(const DepthMap& map, const glm::vec3& coords, float bias, float radiusTexels) {
     float sum = 0.0f;
-    int count = 0;
+    int blockers = 0;
     for (const glm::vec2& tap : lab08::kernelGrid(map, glm::vec2(coords), radiusTexels)) {
         const float d = map.depthAt(tap);
-        if (d < coords.z - bias) sum += d, ++count;
+        if (d < coords.z - bias) sum += d, ++blockers;
     }
-    return count == 0 ? lab08::kNoBlocker : sum / float(count);
+    return blockers == 0 ? lab08::kNoBlocker : sum / float(blockers);
 }
 
 // Similar triangles: the whole penumbra's width at the receiver.
