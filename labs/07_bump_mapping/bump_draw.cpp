@@ -49,7 +49,12 @@ sandbox::Texture2D BumpDraw::bakeNormalMap(const sandbox::Texture2D& height) con
     glEnable(GL_DEPTH_TEST);
     const sandbox::Image map = target.readColor();
     app_.bindScreen();
+    bakedWith_ = bake_.id();
     return sandbox::Texture2D(map);
+}
+
+void BumpDraw::refreshNormalMap(sandbox::Texture2D& map, const sandbox::Texture2D& height) const {
+    if (bake_.id() != bakedWith_) map = bakeNormalMap(height);
 }
 
 void BumpDraw::surface(const sandbox::GpuMesh& mesh, const glm::mat4& model, const Look& look,

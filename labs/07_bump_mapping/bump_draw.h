@@ -40,6 +40,9 @@ public:
     // The tangent-space normal map of `height` (normal_bake.frag, one texel per fragment), with
     // mipmaps, repeating. The screen is bound again afterwards.
     sandbox::Texture2D bakeNormalMap(const sandbox::Texture2D& height) const;
+    // Bakes `map` again from `height` when the bake's program was rebuilt since the last bake
+    // (hot reload of a saved edit of the student's file), so that the picture follows the edit.
+    void refreshNormalMap(sandbox::Texture2D& map, const sandbox::Texture2D& height) const;
 
     // `mesh` (model: object -> world) as `look` says, seen by `camera` in `panel`.
     void surface(const sandbox::GpuMesh& mesh, const glm::mat4& model, const Look& look,
@@ -57,6 +60,7 @@ private:
     const sandbox::scene::ShapeMeshes& meshes_;
     sandbox::scene::PictureDraw picture_;
     sandbox::ScreenTriangle screen_;
+    mutable GLuint bakedWith_ = 0;  // the bake program's GL name at the last bake
 };
 
 }  // namespace bump_mapping

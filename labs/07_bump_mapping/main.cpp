@@ -65,8 +65,7 @@ protected:
     void draw(const sandbox::App& app, const sandbox::View& view, const sandbox::OrbitCamera& camera,
               const Lighting& lighting) override {
         const int w = app.width(), h = app.height();
-        // Baked from the student's functions every frame it is shown, so that a saved edit shows at once.
-        if (view.name == "normal_map" && !inputs_->userNormalMap) inputs_->normalMap = draw_->bakeNormalMap(inputs_->height);
+        if (!inputs_->userNormalMap) draw_->refreshNormalMap(inputs_->normalMap, inputs_->height);
         const BumpDraw& d = *draw_;
         const BumpInputs& in = *inputs_;
         const glm::mat4 identity(1.0f);

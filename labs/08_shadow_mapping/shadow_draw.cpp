@@ -45,6 +45,22 @@ float lightSizeTexels(const LightCamera& light, float size, int mapSize) {
 
 bool isPerspective(const glm::mat4& projection) { return projection[2][3] != 0.0f; }
 
+// What every draw that looks points up in the map sets: `program` in use, the eye, the light
+// camera, the map and the bias (the slope part scaled to the map's texels, scene.h).
+void setShadowLookup(const sandbox::Program& program, const Eye& eye, const ShadowFrame& frame, BiasMode mode,
+                     float bias) {
+    program.use();
+    setEye(program, eye);
+    setLightCamera(program, frame.light);
+    glActiveTexture(GL_TEXTURE0 + kShadowUnit);
+    glBindTexture(GL_TEXTURE_2D, frame.map ? frame.map->texture() : 0);
+    setIfUsed(program, "uShadowMap", kShadowUnit);
+    setIfUsed(program, "uBias", mode == BiasMode::None ? 0.0f : bias);
+    setIfUsed(program, "uSlopeScaled", mode == BiasMode::SlopeScaled);
+    const int mapSize = frame.map ? frame.map->width() : kBiasMapSize;
+    setIfUsed(program, "uSlopeBias", frame.settings.slopeBias * float(kBiasMapSize) / float(mapSize));
+}
+
 }  // namespace
 
 Eye eyeOf(const sandbox::OrbitCamera& camera, float aspect) {
@@ -124,20 +140,11 @@ void ShadowDraw::trace(const Eye& eye, const sandbox::scene::Panel& panel, const
 void ShadowDraw::lit(const Eye& eye, const sandbox::scene::Panel& panel, const ShadowFrame& frame,
                      const LitOptions& options) const {
     const sandbox::Program& program = *lit_.at(options.shadows);
-    program.use();
-    setEye(program, eye);
-    setLightCamera(program, frame.light);
-    glActiveTexture(GL_TEXTURE0 + kShadowUnit);
-    glBindTexture(GL_TEXTURE_2D, frame.map ? frame.map->texture() : 0);
-    setIfUsed(program, "uShadowMap", kShadowUnit);
+    setShadowLookup(program, eye, frame, options.biasMode, options.bias);
     traced_.bind(kTracedUnit);
     setIfUsed(program, "uTracedVisibility", kTracedUnit);
     setIfUsed(program, "uPanelOrigin", glm::vec2(panel.x, panel.y));
-    const bool none = options.biasMode == BiasMode::None;
-    setIfUsed(program, "uBias", none ? 0.0f : options.bias);
-    setIfUsed(program, "uSlopeScaled", options.biasMode == BiasMode::SlopeScaled);
     const int mapSize = frame.map ? frame.map->width() : kBiasMapSize;
-    setIfUsed(program, "uSlopeBias", frame.settings.slopeBias * float(kBiasMapSize) / float(mapSize));
     setIfUsed(program, "uPcfRadius", options.pcfRadius);
     setIfUsed(program, "uLightSizeTexels", isPerspective(frame.light.projection)
                                                ? lightSizeTexels(frame.light, options.lightSize, mapSize) : 0.0f);
@@ -149,15 +156,7 @@ void ShadowDraw::lit(const Eye& eye, const sandbox::scene::Panel& panel, const S
 }
 
 void ShadowDraw::compare(const Eye& eye, const ShadowFrame& frame) const {
-    compare_.use();
-    setEye(compare_, eye);
-    setLightCamera(compare_, frame.light);
-    glActiveTexture(GL_TEXTURE0 + kShadowUnit);
-    glBindTexture(GL_TEXTURE_2D, frame.map->texture());
-    setIfUsed(compare_, "uShadowMap", kShadowUnit);
-    setIfUsed(compare_, "uBias", frame.settings.biasMode == BiasMode::None ? 0.0f : frame.settings.bias);
-    setIfUsed(compare_, "uSlopeScaled", frame.settings.biasMode == BiasMode::SlopeScaled);
-    setIfUsed(compare_, "uSlopeBias", frame.settings.slopeBias * float(kBiasMapSize) / float(frame.map->width()));
+    setShadowLookup(compare_, eye, frame, frame.settings.biasMode, frame.settings.bias);
     setIfUsed(compare_, "uCompareGreen", kCompareGreen);
     drawObjects(compare_, &frame.lighting);
 }

@@ -593,7 +593,7 @@ GRADED_TEST(Lab07, ImageNormalMap, 1) {
 }
 GRADED_TEST(Lab07, ImageDisplacement, 1) {
     expectViewMatchesReference("displacement",
-                               "the fine sphere bump-mapped (left) and displaced by your "
+                               "the sphere bump-mapped (left) and the fine one displaced by your "
                                "displacedPosition (right)");
 }
 GRADED_TEST(Lab07, ImageSilhouette, 1) {
