@@ -14,6 +14,7 @@ find_package(glfw3 3.3 REQUIRED)
 find_package(glm REQUIRED)
 find_package(GTest REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)  # grading: the platforms' results files
 find_package(OpenEXR 3 REQUIRED)  # lab 06: high-dynamic-range panoramas (.exr)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)

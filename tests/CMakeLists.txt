@@ -47,9 +47,9 @@ get_property(lab_targets GLOBAL PROPERTY SANDBOX_LAB_TARGETS)
 add_library(grading_results STATIC grading/registry.cpp grading/diagnosis.cpp grading/results.cpp
                                    grading/worker_protocol.cpp)
 target_include_directories(grading_results PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/grading")
-target_link_libraries(grading_results PUBLIC GTest::gtest glm::glm)
+target_link_libraries(grading_results PUBLIC GTest::gtest glm::glm PRIVATE nlohmann_json::nlohmann_json)
 if(TARGET unit_tests)
-  target_link_libraries(unit_tests PRIVATE grading_results)
+  target_link_libraries(unit_tests PRIVATE grading_results nlohmann_json::nlohmann_json)
 endif()
 
 # What the grader and its GL worker share: the harness, both ends of the worker, containment.

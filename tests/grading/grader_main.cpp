@@ -7,6 +7,7 @@
 #include <sys/prctl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -41,7 +42,7 @@ constexpr int kExitGraderFailed = 1;
 
 struct Arguments {
     std::vector<int> labs;
-    std::string submission, out = "out/grade", childReport, gl, recordReferences;
+    std::string submission, out = "out/grade", childReport, gl, recordReferences, notes;
     bool solution = false, brief = false, publicOnly = false;
     double testSeconds = kDefaultTestSeconds;
 };
@@ -78,6 +79,10 @@ Arguments parseArguments(int argc, char** argv) {
             if (!fs::is_directory(a.submission)) throw sandbox::UsageError("--submission " + a.submission + ": no such folder");
         } else if (arg == "--solution") a.solution = true;
         else if (arg == "--out") a.out = value();
+        else if (arg == "--notes") {
+            a.notes = value();
+            if (!fs::is_regular_file(a.notes)) throw sandbox::UsageError("--notes " + a.notes + ": no such file");
+        }
         else if (arg == "--gl") a.gl = value();
         else if (arg == "--brief") a.brief = true;
         else if (arg == "--public") a.publicOnly = true;
@@ -85,7 +90,7 @@ Arguments parseArguments(int argc, char** argv) {
         else if (arg == "--test-timeout") a.testSeconds = std::atof(value().c_str());
         else if (arg == "--child") a.childReport = value();
         else if (arg.rfind("--gtest_", 0) == 0) continue;  // for the child's GoogleTest
-        else throw sandbox::UsageError(arg + ": unknown option (grader [--lab N]... [--submission DIR] [--solution] [--out DIR] [--gl B] [--brief] [--public] [--test-timeout S] [--record-references DIR])");
+        else throw sandbox::UsageError(arg + ": unknown option (grader [--lab N]... [--submission DIR] [--solution] [--out DIR] [--gl B] [--brief] [--public] [--test-timeout S] [--notes FILE] [--record-references DIR])");
     }
     if (a.solution && !a.submission.empty()) throw sandbox::UsageError("--solution and --submission: give one or the other");
     if (a.solution && !haveReferenceSolutions())
@@ -121,7 +126,7 @@ public:
         r.test = infoOf(info);
         r.passed = info.result()->Passed();
         r.message = messages_;
-        for (const auto& i : currentImages()) r.images.push_back({i.label, i.expected, i.yours, i.diff});
+        for (const auto& i : currentImages()) r.images.push_back({i.label, i.expected, i.yours, i.diff, i.differing});
         write(endLine(r));
     }
 
@@ -191,9 +196,42 @@ std::vector<GradedTestInfo> testsToRun(int lab, const Arguments& a) {
     return tests;
 }
 
+// The student files of `lab`, root-relative: the GLSL of shaders/solutions/ and the C++ of
+// labs/solutions/ ("shaders/01_diffuse/diffuse.glsl").
+std::vector<std::string> studentFilesOfLab(int lab) {
+    std::vector<std::string> files;
+    for (const std::string& f : sandbox::studentFiles())
+        if (labOfStudentFile(f) == lab) files.push_back("shaders/" + f);
+    const fs::path cpp = sandbox::sourceRoot() + "/labs/solutions";
+    std::error_code ec;
+    for (const auto& e : fs::recursive_directory_iterator(cpp, ec)) {
+        const std::string relative = e.path().lexically_relative(cpp).generic_string();
+        if (e.is_regular_file() && labOfStudentFile(relative) == lab) files.push_back("labs/" + relative);
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+std::vector<std::string> missingFiles(const std::string& submission, int lab) {
+    std::vector<std::string> missing;
+    for (const std::string& f : studentFilesOfLab(lab)) {
+        std::error_code ec;
+        if (!fs::is_regular_file(fs::path(submission) / f, ec)) missing.push_back(f);
+    }
+    return missing;
+}
+
 LabResult gradeLab(int lab, const Arguments& a, const std::string& self) {
     LabResult result{lab, labName(lab), {}};
     std::vector<GradedTestInfo> remaining = testsToRun(lab, a);
+    // A lab of which nothing was submitted is not run: every test says what to upload.
+    if (!a.submission.empty() && missingFiles(a.submission, lab).size() == studentFilesOfLab(lab).size()) {
+        std::string files;
+        for (const std::string& f : studentFilesOfLab(lab)) files += "\n  " + f;
+        for (const auto& t : remaining)
+            result.tests.push_back(TestResult{t, false, "not graded: the submission has no file of " + result.labName + "; submit" + files, {}});
+        return result;
+    }
     std::map<std::string, TestResult> done;
     const std::string reportPath = fs::absolute(a.out).string() + "/.child-" + std::to_string(lab) + ".txt";
     while (!remaining.empty()) {
@@ -278,16 +316,36 @@ int runParent(const Arguments& a, const std::string& self) {
     jailUid(Role::GlWorker);  // leases this run's users; the children inherit them
     protectGraderFiles(a, self);
     std::vector<LabResult> labs;
-    for (int lab : a.labs) labs.push_back(gradeLab(lab, a, self));
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    RunSummary run;
+    run.nothingSubmitted = !a.submission.empty();
+    for (int lab : a.labs) {
+        labs.push_back(gradeLab(lab, a, self));
+        if (a.submission.empty()) continue;
+        const std::vector<std::string> missing = missingFiles(a.submission, lab);
+        run.missing.insert(run.missing.end(), missing.begin(), missing.end());
+        run.nothingSubmitted = run.nothingSubmitted && missing.size() == studentFilesOfLab(lab).size();
+    }
+    run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    run.containment = containmentName(level);
+    run.containmentText = describeContainment(level);
+    run.outDir = a.out;
+    if (!a.notes.empty()) {
+        std::ifstream in(a.notes);
+        for (std::string line; std::getline(in, line);)
+            if (!line.empty()) run.notes.push_back(line);
+    }
     endJailedProcesses();
     printTable(std::cout, labs, a.brief);
-    std::cout << "\ncontainment: " << describeContainment(level) << "\n";
-    writeFile(a.out + "/results.json", gradescopeJson(labs, seconds, containmentName(level), describeContainment(level)));
+    const std::string output = runOutput(labs, run);
+    if (output.find('\n') != std::string::npos) std::cout << "\n" << output.substr(output.find('\n') + 1) << "\n";
+    std::cout << "\ncontainment: " << run.containmentText << "\n";
+    writeFile(a.out + "/results.json", gradescopeJson(labs, run));
+    writeFile(a.out + "/prairielearn.json", prairielearnJson(labs, run));
+    writeFile(a.out + "/classroom.json", classroomJson(labs, run));
     writeFile(a.out + "/junit.xml", junitXml(labs));
     writeFile(a.out + "/report.html", htmlReport(labs));
-    std::cout << "\nwrote " << a.out << "/results.json, junit.xml, report.html (" << std::fixed
-              << std::setprecision(1) << seconds << " s)\n";
+    std::cout << "\nwrote " << a.out << "/results.json (Gradescope), prairielearn.json, classroom.json, junit.xml, "
+              << "report.html (" << std::fixed << std::setprecision(1) << run.seconds << " s)\n";
     return 0;
 }
 

@@ -470,6 +470,7 @@ std::vector<ImageArtefact>& currentImages() {
     sandbox::writePng(out + "/" + a.expected, expected);
     sandbox::writePng(out + "/" + a.yours, yours);
     sandbox::writePng(out + "/" + a.diff, r.diff);
+    a.differing = r.badPixels / double(std::max(1, r.width * r.height));
     currentImages().push_back(a);
     if (r.passed()) return ::testing::AssertionSuccess();
     if (r.sizeMismatch) return ::testing::AssertionFailure() << label << ": " << r.message;

@@ -130,6 +130,7 @@ void renderViews(const std::string& lab, const std::vector<std::string>& views, 
 // The images a test has written so far (for the listener).
 struct ImageArtefact {
     std::string label, expected, yours, diff;  // relative to config().outDir
+    double differing = 0;                       // the share of pixels that differ
 };
 std::vector<ImageArtefact>& currentImages();
 

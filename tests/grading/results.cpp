@@ -1,7 +1,11 @@
 #include "results.h"
 
 #include <algorithm>
+#include <cmath>
+#include <fstream>
 #include <iomanip>
+#include <iterator>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
 
@@ -12,6 +16,15 @@ constexpr char kField = '\t';
 constexpr const char* kImageSeparator = ";";
 constexpr const char* kImagePartSeparator = "|";
 constexpr size_t kTableMessageWidth = 72;
+constexpr int kJsonIndent = 2;
+// PrairieLearn's limit less room for what follows the last image (the closing brackets).
+constexpr size_t kPrairieLearnSlackBytes = 4096;
+
+using nlohmann::json;
+
+// A student's compiler message may hold bytes that are not UTF-8: they become U+FFFD, not an
+// exception (a results file must always be written).
+std::string dump(const json& j) { return j.dump(kJsonIndent, ' ', false, json::error_handler_t::replace) + "\n"; }
 
 std::string escapeLine(const std::string& s) {
     std::string out;
@@ -44,25 +57,6 @@ std::vector<std::string> split(const std::string& s, const std::string& sep) {
         parts.push_back(s.substr(start, at - start));
     parts.push_back(s.substr(start));
     return parts;
-}
-
-std::string jsonString(const std::string& s) {
-    std::ostringstream out;
-    out << '"';
-    for (unsigned char c : s) {
-        switch (c) {
-            case '"': out << "\\\""; break;
-            case '\\': out << "\\\\"; break;
-            case '\n': out << "\\n"; break;
-            case '\t': out << "\\t"; break;
-            case '\r': out << "\\r"; break;
-            default:
-                if (c < 0x20) out << "\\u" << std::hex << std::setw(4) << std::setfill('0') << int(c) << std::dec;
-                else out << c;
-        }
-    }
-    out << '"';
-    return out.str();
 }
 
 std::string xmlEscape(const std::string& s) {
@@ -110,7 +104,10 @@ std::string endLine(const TestResult& r) {
     std::string images;
     for (const auto& i : r.images) {
         if (!images.empty()) images += kImageSeparator;
-        images += i.label + kImagePartSeparator + i.expected + kImagePartSeparator + i.yours + kImagePartSeparator + i.diff;
+        std::ostringstream differing;
+        differing << i.differing;
+        images += i.label + kImagePartSeparator + i.expected + kImagePartSeparator + i.yours + kImagePartSeparator +
+                  i.diff + kImagePartSeparator + differing.str();
     }
     std::string line = "end";
     for (const std::string& f : {r.test.fullName(), std::string(r.passed ? "passed" : "failed"), r.message, images})
@@ -135,7 +132,7 @@ ChildReport parseChildReport(const std::string& text) {
         if (!images.empty())
             for (const std::string& triple : split(images, kImageSeparator)) {
                 const auto p = split(triple, kImagePartSeparator);
-                if (p.size() == 4) r.images.push_back({p[0], p[1], p[2], p[3]});
+                if (p.size() == 5) r.images.push_back({p[0], p[1], p[2], p[3], std::atof(p[4].c_str())});
             }
         report.finished.push_back(r);
     }
@@ -164,33 +161,162 @@ void printTable(std::ostream& out, const std::vector<LabResult>& labs, bool brie
     out << "\ntotal  " << total << "/" << totalMax << "\n";
 }
 
-std::string gradescopeJson(const std::vector<LabResult>& labs, double seconds, const std::string& containment,
-                           const std::string& containmentText) {
+std::string runOutput(const std::vector<LabResult>& labs, const RunSummary& run) {
     int total = 0, totalMax = 0;
-    std::ostringstream tests;
-    bool first = true;
     for (const LabResult& lab : labs) {
         total += lab.score();
         totalMax += lab.maxScore();
-        for (const TestResult& t : lab.tests) {
-            tests << (first ? "" : ",\n") << "    {\"name\": " << jsonString(testTitle(lab, t))
-                  << ", \"number\": " << jsonString(std::to_string(lab.lab) + "." + t.test.name)
-                  << ", \"score\": " << t.score() << ", \"max_score\": " << t.test.points
-                  << ", \"status\": " << jsonString(t.passed ? "passed" : "failed")
-                  << ", \"output\": " << jsonString(t.passed ? "passed" : t.message)
-                  << ", \"tags\": [" << jsonString(lab.labName) << "], \"visibility\": "
-                  << jsonString(t.test.visibility == Visibility::Public ? "visible" : "after_published") << "}";
-            first = false;
-        }
     }
-    std::ostringstream out;
-    out << "{\n  \"score\": " << total << ",\n  \"max_score\": " << totalMax << ",\n  \"execution_time\": "
-        << std::fixed << std::setprecision(2) << seconds << ",\n  \"output\": "
-        << jsonString("GL Shading Sandbox: " + std::to_string(total) + "/" + std::to_string(totalMax) + " points")
-        << ",\n  \"visibility\": \"visible\",\n  \"stdout_visibility\": \"visible\",\n  \"extra_data\": {\"containment\": "
-        << jsonString(containment) << ", \"containment_text\": " << jsonString(containmentText) << "},\n  \"tests\": [\n"
-        << tests.str() << "\n  ]\n}\n";
-    return out.str();
+    std::string text = "GL Shading Sandbox: " + std::to_string(total) + "/" + std::to_string(totalMax) + " points";
+    if (run.nothingSubmitted) text += "\nNone of the files to submit was found.";
+    if (!run.missing.empty()) {
+        text += "\nMissing from the submission (its tests score 0):";
+        for (const std::string& f : run.missing) text += "\n  " + f;
+        text += "\nUpload these files, or a folder that holds them as the repository does.";
+    }
+    for (const std::string& note : run.notes) text += "\n" + note;
+    return text;
+}
+
+namespace {
+
+json imagesJson(const TestResult& t) {
+    json images = json::array();
+    for (const ImageTriple& i : t.images)
+        images.push_back({{"label", i.label}, {"expected", i.expected}, {"yours", i.yours}, {"difference", i.diff},
+                          {"differing", i.differing}});
+    return images;
+}
+
+int totalScore(const std::vector<LabResult>& labs) {
+    int s = 0;
+    for (const LabResult& lab : labs) s += lab.score();
+    return s;
+}
+
+int totalMaxScore(const std::vector<LabResult>& labs) {
+    int s = 0;
+    for (const LabResult& lab : labs) s += lab.maxScore();
+    return s;
+}
+
+std::string readBytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return in ? std::string(std::istreambuf_iterator<char>(in), {}) : std::string();
+}
+
+}  // namespace
+
+std::string gradescopeJson(const std::vector<LabResult>& labs, const RunSummary& run) {
+    json tests = json::array();
+    for (const LabResult& lab : labs)
+        for (const TestResult& t : lab.tests)
+            tests.push_back({{"name", testTitle(lab, t)},
+                             {"number", std::to_string(lab.lab) + "." + t.test.name},
+                             {"score", t.score()},
+                             {"max_score", t.test.points},
+                             {"status", t.passed ? "passed" : "failed"},
+                             {"output", t.passed ? "passed" : t.message},
+                             {"tags", {lab.labName}},
+                             {"visibility", t.test.visibility == Visibility::Public ? "visible" : "after_published"},
+                             {"extra_data", {{"images", imagesJson(t)}}}});
+    const json results = {{"score", totalScore(labs)},
+                          {"max_score", totalMaxScore(labs)},
+                          {"execution_time", std::round(run.seconds * 100) / 100},
+                          {"output", runOutput(labs, run)},
+                          {"visibility", "visible"},
+                          {"stdout_visibility", "visible"},
+                          {"extra_data",
+                           {{"containment", run.containment},
+                            {"containment_text", run.containmentText},
+                            {"missing", run.missing}}},
+                          {"tests", tests}};
+    return dump(results);
+}
+
+std::string prairielearnJson(const std::vector<LabResult>& labs, const RunSummary& run) {
+    const std::string message = runOutput(labs, run);
+    if (run.nothingSubmitted)
+        return dump({{"gradable", false}, {"format_errors", run.missing}, {"message", message}});
+    const int totalMax = totalMaxScore(labs);
+    json results = {{"gradable", true},
+                    {"score", totalMax > 0 ? double(totalScore(labs)) / totalMax : 0.0},
+                    {"message", message},
+                    {"tests", json::array()}};
+    for (const LabResult& lab : labs)
+        for (const TestResult& t : lab.tests)
+            results["tests"].push_back({{"name", testTitle(lab, t)},
+                                        {"description", lab.labName},
+                                        {"points", t.score()},
+                                        {"max_points", t.test.points},
+                                        {"message", t.passed ? "passed" : t.message},
+                                        {"images", json::array()}});
+    // The failing tests' images, in order, while they fit: a test whose images do not is told
+    // where to find them.
+    size_t bytes = dump(results).size();
+    size_t index = 0;
+    for (const LabResult& lab : labs)
+        for (const TestResult& t : lab.tests) {
+            json& test = results["tests"][index++];
+            if (t.passed) continue;
+            for (const ImageTriple& i : t.images) {
+                json images = json::array();
+                size_t size = 0;
+                for (const auto& [caption, path] : {std::pair<const char*, const std::string&>{"Expected", i.expected},
+                                                    {"Yours", i.yours},
+                                                    {"Difference", i.diff}}) {
+                    const std::string png = readBytes(run.outDir + "/" + path);
+                    if (png.empty()) continue;
+                    images.push_back({{"label", i.label + ": " + caption}, {"url", "data:image/png;base64," + base64(png)}});
+                    size += images.back().dump().size() + 1;
+                }
+                if (bytes + size + kPrairieLearnSlackBytes > kPrairieLearnMaxBytes) {
+                    test["message"] = test["message"].get<std::string>() + "\n(" + i.label +
+                                      ": the images are in report.html; they would not fit PrairieLearn's 1 MB)";
+                    continue;
+                }
+                for (auto& image : images) test["images"].push_back(image);
+                bytes += size;
+            }
+        }
+    return dump(results);
+}
+
+std::string classroomJson(const std::vector<LabResult>& labs, const RunSummary& run) {
+    json tests = json::array();
+    bool allPassed = true;
+    for (const LabResult& lab : labs)
+        for (const TestResult& t : lab.tests) {
+            allPassed = allPassed && t.passed;
+            tests.push_back({{"name", testTitle(lab, t)},
+                             {"status", t.passed ? "pass" : "fail"},
+                             {"score", t.score()},
+                             {"message", t.passed ? "" : t.message},
+                             {"test_code", t.test.fullName()},
+                             {"filename", ""},
+                             {"line_no", 0},
+                             {"duration", 0}});
+        }
+    const json result = {{"version", 1},
+                         {"status", run.nothingSubmitted ? "error" : allPassed ? "pass" : "fail"},
+                         {"max_score", totalMaxScore(labs)},
+                         {"score", totalScore(labs)},
+                         {"message", runOutput(labs, run)},
+                         {"tests", tests}};
+    return dump(result);
+}
+
+std::string base64(const std::string& bytes) {
+    static const char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    out.reserve((bytes.size() + 2) / 3 * 4);
+    for (size_t i = 0; i < bytes.size(); i += 3) {
+        const size_t n = std::min<size_t>(3, bytes.size() - i);
+        unsigned v = 0;
+        for (size_t k = 0; k < 3; ++k) v = v << 8 | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+        for (size_t k = 0; k < 4; ++k) out += k <= n ? kAlphabet[(v >> (18 - 6 * k)) & 0x3F] : '=';
+    }
+    return out;
 }
 
 std::string junitXml(const std::vector<LabResult>& labs) {

@@ -1,6 +1,8 @@
 #pragma once
-// What a grading run found, and the four ways it is written out: a terminal table,
-// Gradescope's results.json, JUnit XML and an HTML report with the images.
+// What a grading run found, and the ways it is written out: a terminal table, Gradescope's
+// results.json, PrairieLearn's results.json, GitHub Classroom's step result, JUnit XML and an
+// HTML report with the images. The JSON is written with nlohmann/json.
+#include <cstddef>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -12,6 +14,7 @@ namespace grading {
 // Expected | Yours | Difference of one image test; paths relative to the output folder.
 struct ImageTriple {
     std::string label, expected, yours, diff;
+    double differing = 0;  // the share of pixels that differ from the reference, 0..1
 };
 
 struct TestResult {
@@ -40,10 +43,29 @@ struct ChildReport {
 };
 ChildReport parseChildReport(const std::string& text);
 
+// What is known of the run as a whole, beside its tests.
+struct RunSummary {
+    double seconds = 0;
+    std::string containment, containmentText;  // how student code was contained (containment.h)
+    std::vector<std::string> missing;          // the graded labs' student files the submission lacks
+    bool nothingSubmitted = false;             // not one of them is there
+    std::vector<std::string> notes;            // how the submission's files were found (--notes)
+    std::string outDir;                        // where the images are (their paths are relative to it)
+};
+
 void printTable(std::ostream& out, const std::vector<LabResult>& labs, bool brief);
-// `containment`: how student code was contained (containment.h), its name and a sentence.
-std::string gradescopeJson(const std::vector<LabResult>& labs, double seconds, const std::string& containment = "",
-                           const std::string& containmentText = "");
+// The run's one-paragraph summary: the points, and the files that were missing.
+std::string runOutput(const std::vector<LabResult>& labs, const RunSummary& run);
+// Gradescope: hidden tests are after_published; each test's images are in its extra_data.
+std::string gradescopeJson(const std::vector<LabResult>& labs, const RunSummary& run);
+// PrairieLearn: score in 0..1, points per test, the failing tests' Expected | Yours |
+// Difference as data URLs while the file stays under kPrairieLearnMaxBytes; not gradable when
+// nothing was submitted.
+inline constexpr std::size_t kPrairieLearnMaxBytes = 1024 * 1024;
+std::string prairielearnJson(const std::vector<LabResult>& labs, const RunSummary& run);
+// GitHub Classroom's command-grader result (its reporter reads it base64-encoded).
+std::string classroomJson(const std::vector<LabResult>& labs, const RunSummary& run);
+std::string base64(const std::string& bytes);
 std::string junitXml(const std::vector<LabResult>& labs);
 std::string htmlReport(const std::vector<LabResult>& labs);
 

@@ -2,6 +2,7 @@
 // writers give every lab's score and every failing test's message.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "results.h"
@@ -24,7 +25,7 @@ std::vector<LabResult> sampleLabs() {
     lab.tests.push_back(result("Lab01", "CosineLaw", 10, true));
     TestResult clamp = result("Lab01", "NoLightFromBehind", 15, false,
                               "max(0, n·l) missing:\n\tgot -0.5 \"below\" <zero> & \\ more");
-    clamp.images.push_back({"shaded", "images/a.expected.png", "images/a.yours.png", "images/a.diff.png"});
+    clamp.images.push_back({"shaded", "images/a.expected.png", "images/a.yours.png", "images/a.diff.png", 0.25});
     lab.tests.push_back(clamp);
     return {lab};
 }
@@ -44,6 +45,7 @@ TEST(GradingProtocol, RoundTripsMessagesWithTabsNewlinesAndBackslashes) {
     EXPECT_EQ(report.finished[1].message, labs[0].tests[1].message);
     ASSERT_EQ(report.finished[1].images.size(), 1u);
     EXPECT_EQ(report.finished[1].images[0].diff, "images/a.diff.png");
+    EXPECT_DOUBLE_EQ(report.finished[1].images[0].differing, 0.25);
 }
 
 TEST(GradingProtocol, AStartWithoutEndIsTheTestThatDied) {
@@ -60,13 +62,65 @@ TEST(GradingResults, ScoresAreSummedPerLab) {
     EXPECT_EQ(labs[0].maxScore(), 25);
 }
 
-TEST(GradingResults, GradescopeJsonHasScoresAndEscapedMessages) {
-    const std::string json = gradescopeJson(sampleLabs(), 1.5);
-    EXPECT_NE(json.find("\"score\": 10,"), std::string::npos) << json;
-    EXPECT_NE(json.find("\"max_score\": 25,"), std::string::npos);
-    EXPECT_NE(json.find("\"status\": \"failed\""), std::string::npos);
-    EXPECT_NE(json.find("\\n\\tgot -0.5 \\\"below\\\" <zero> & \\\\ more"), std::string::npos) << json;
-    EXPECT_EQ(json.find('\t'), std::string::npos) << "raw tabs are not valid inside JSON strings";
+TEST(GradingResults, GradescopeJsonHasScoresMessagesAndImages) {
+    RunSummary run;
+    run.seconds = 1.5;
+    run.missing = {"shaders/02_specular/specular.glsl"};
+    const std::string text = gradescopeJson(sampleLabs(), run);
+    EXPECT_EQ(text.find('\t'), std::string::npos) << "raw tabs are not valid inside JSON strings";
+    const auto json = nlohmann::json::parse(text);
+    EXPECT_EQ(json["score"], 10);
+    EXPECT_EQ(json["max_score"], 25);
+    ASSERT_EQ(json["tests"].size(), 2u);
+    EXPECT_EQ(json["tests"][1]["status"], "failed");
+    EXPECT_EQ(json["tests"][1]["output"], sampleLabs()[0].tests[1].message);
+    EXPECT_EQ(json["tests"][1]["visibility"], "after_published") << "a test not in public/ is hidden";
+    EXPECT_EQ(json["tests"][1]["extra_data"]["images"][0]["difference"], "images/a.diff.png");
+    EXPECT_NE(json["output"].get<std::string>().find("shaders/02_specular/specular.glsl"), std::string::npos)
+        << "the top-level output lists the missing files";
+}
+
+TEST(GradingResults, MessagesThatAreNotUtf8StillMakeValidJson) {
+    auto labs = sampleLabs();
+    labs[0].tests[1].message = "bad byte \xff\xfe here";
+    for (const std::string& text : {gradescopeJson(labs, {}), prairielearnJson(labs, {}), classroomJson(labs, {})})
+        EXPECT_NO_THROW(nlohmann::json::parse(text)) << text;
+}
+
+TEST(GradingResults, PrairieLearnScoreIsAShareAndNothingSubmittedIsNotGradable) {
+    const auto json = nlohmann::json::parse(prairielearnJson(sampleLabs(), {}));
+    EXPECT_DOUBLE_EQ(json["score"].get<double>(), 10.0 / 25.0);
+    EXPECT_EQ(json["gradable"], true);
+    EXPECT_EQ(json["tests"][1]["points"], 0);
+    EXPECT_EQ(json["tests"][1]["max_points"], 15);
+    RunSummary empty;
+    empty.nothingSubmitted = true;
+    empty.missing = {"shaders/01_diffuse/diffuse.glsl"};
+    const auto none = nlohmann::json::parse(prairielearnJson(sampleLabs(), empty));
+    EXPECT_EQ(none["gradable"], false);
+    EXPECT_FALSE(none.contains("score"));
+    EXPECT_EQ(none["format_errors"][0], "shaders/01_diffuse/diffuse.glsl");
+}
+
+TEST(GradingResults, ClassroomResultSumsScores) {
+    const auto json = nlohmann::json::parse(classroomJson(sampleLabs(), {}));
+    EXPECT_EQ(json["version"], 1);
+    EXPECT_EQ(json["status"], "fail");
+    EXPECT_EQ(json["max_score"], 25);
+    EXPECT_EQ(json["tests"][0]["status"], "pass");
+    EXPECT_EQ(json["tests"][1]["score"], 0);
+}
+
+TEST(GradingResults, Base64OfEveryPaddingLength) {
+    // RFC 4648's test vectors.
+    EXPECT_EQ(base64(""), "");
+    EXPECT_EQ(base64("f"), "Zg==");
+    EXPECT_EQ(base64("fo"), "Zm8=");
+    EXPECT_EQ(base64("foo"), "Zm9v");
+    EXPECT_EQ(base64("foob"), "Zm9vYg==");
+    EXPECT_EQ(base64("fooba"), "Zm9vYmE=");
+    EXPECT_EQ(base64("foobar"), "Zm9vYmFy");
+    EXPECT_EQ(base64(std::string("\xff\x00", 2)), "/wA=");
 }
 
 TEST(GradingResults, JunitAndHtmlEscapeAndShowTheImages) {
