@@ -1,4 +1,5 @@
-cmake_minimum_required(VERSION 3.25)
+# 3.22: Ubuntu 22.04, Gradescope's default image, builds the grader too.
+cmake_minimum_required(VERSION 3.22...3.25)
 project(gl_shading_sandbox LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -15,7 +16,8 @@ find_package(glm REQUIRED)
 find_package(GTest REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)  # grading: the platforms' results files
-find_package(OpenEXR 3 REQUIRED)  # lab 06: high-dynamic-range panoramas (.exr)
+# lab 06: high-dynamic-range panoramas (.exr); pkg-config finds OpenEXR 3 (Debian 12) and 2.5 (Ubuntu 22.04)
+pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 # OSMesa: header only at build time; the library is dlopen'ed at run time.

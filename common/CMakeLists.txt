@@ -10,4 +10,4 @@ target_compile_definitions(sandbox_common PUBLIC
 target_compile_options(sandbox_common PRIVATE -Wall -Wextra)
 target_link_libraries(sandbox_common
   PUBLIC glad glm::glm
-  PRIVATE glfw PkgConfig::EGL PkgConfig::STB tinyobjloader::tinyobjloader OpenEXR::OpenEXR ${CMAKE_DL_LIBS})
+  PRIVATE glfw PkgConfig::EGL PkgConfig::STB tinyobjloader::tinyobjloader PkgConfig::OPENEXR ${CMAKE_DL_LIBS})

@@ -26,14 +26,14 @@ endfunction()
 # The framework's own tests (a handout, ./sandbox handout, has none of them).
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/unit")
   sandbox_add_test_program(unit_tests unit)
-  target_link_libraries(unit_tests PRIVATE OpenEXR::OpenEXR PkgConfig::STB)  # writes .exr and .hdr files to read
+  target_link_libraries(unit_tests PRIVATE PkgConfig::OPENEXR PkgConfig::STB)  # writes .exr and .hdr files to read
   add_test(NAME unit COMMAND unit_tests)
 
   sandbox_add_test_program(gl_tests gl)
   sandbox_add_backend_tests(gl gl_tests 300)
 
   sandbox_add_test_program(cli_tests cli)
-  target_link_libraries(cli_tests PRIVATE OpenEXR::OpenEXR)  # writes .exr panoramas for lab 06
+  target_link_libraries(cli_tests PRIVATE PkgConfig::OPENEXR)  # writes .exr panoramas for lab 06
   target_include_directories(cli_tests PRIVATE "${CMAKE_SOURCE_DIR}/labs")
   get_property(lab_targets GLOBAL PROPERTY SANDBOX_LAB_TARGETS)
   add_dependencies(cli_tests ${lab_targets})
