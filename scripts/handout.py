@@ -11,6 +11,7 @@ reference solutions, every reference image the public checks compare with, recor
 renderer (Mesa's version) that made them. Exit 2 on bad usage, 1 when a step fails.
 """
 import argparse
+import hashlib
 import os
 import re
 import shutil
@@ -36,6 +37,8 @@ EXCLUDED = [
 ]
 STUDENT_README = "scripts/handout-README.md"
 STUDENT_FILE_LIST = "shaders/student-files.txt"
+CPP_FILE_LIST = "labs/student-files.txt"     # the student's C++ files, for ./sandbox watch
+STARTERS = "starters.sha256"                  # the starters as handed out: ./sandbox progress
 REFERENCE_IMAGES = "tests/graded/reference-images"
 RENDERER_FILE = REFERENCE_IMAGES + "/RENDERER.txt"
 GRADER_TIMEOUT_S = 1800
@@ -65,8 +68,8 @@ def tracked_files(root):
     return files
 
 
-def student_files(root):
-    solutions = os.path.join(root, "shaders", "solutions")
+def student_files(root, top="shaders"):
+    solutions = os.path.join(root, top, "solutions")
     found = []
     for folder, _, names in os.walk(solutions):
         found += [os.path.relpath(os.path.join(folder, n), solutions) for n in names]
@@ -92,6 +95,13 @@ def write_handout(root, build, out):
     shutil.copy2(os.path.join(root, STUDENT_README), os.path.join(out, "README.md"))
     with open(os.path.join(out, STUDENT_FILE_LIST), "w", encoding="utf-8") as f:
         f.write("".join(name + "\n" for name in student_files(root)))
+    with open(os.path.join(out, CPP_FILE_LIST), "w", encoding="utf-8") as f:
+        f.write("".join(name + "\n" for name in student_files(root, "labs")))
+    with open(os.path.join(out, STARTERS), "w", encoding="utf-8") as f:
+        for top in ("shaders", "labs"):
+            for name in student_files(root, top):
+                with open(os.path.join(out, top, name), "rb") as starter:
+                    f.write(f"{hashlib.sha256(starter.read()).hexdigest()}  {top}/{name}\n")
 
     images = os.path.join(out, REFERENCE_IMAGES)
     os.makedirs(images, exist_ok=True)

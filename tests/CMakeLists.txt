@@ -138,6 +138,13 @@ add_test(NAME mistakes
                  --root "${CMAKE_SOURCE_DIR}")
 set_tests_properties(mistakes PROPERTIES TIMEOUT 120)
 
+# The student's loop in the terminal (scripts/student_loop.py): ./sandbox progress tells the
+# labs apart, ./sandbox watch re-checks on save and moves on to the next lab.
+add_test(NAME student_loop
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/student/check_student_loop.py"
+                 --root "${CMAKE_SOURCE_DIR}" --build "${CMAKE_BINARY_DIR}")
+set_tests_properties(student_loop PROPERTIES TIMEOUT 600)
+
 # The handout (./sandbox handout): no line of a solution or oracle in it, it builds and runs,
 # and its check of lab 01 fails the starter and passes a correct submission. It builds the
 # handout from scratch, so it takes minutes.

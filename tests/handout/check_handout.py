@@ -111,6 +111,19 @@ def check_score(handout, lab, want_full):
         fail(f"the starter of {lab} gets full marks in the handout's check")
 
 
+def check_progress(handout):
+    """./sandbox progress in the handout, lab 01 done and the rest untouched: it knows the
+    starters (starters.sha256) and the student's C++ files (labs/student-files.txt)."""
+    table = sandbox(handout, "progress").stdout
+    rows = {line.split()[0]: line for line in table.splitlines() if re.match(r"\d\d_", line)}
+    for lab, want in (("01_diffuse", "passed"), ("02_specular", "not started"), ("04_shading_frequency", "not started")):
+        if want not in rows.get(lab, ""):
+            fail(f"./sandbox progress in the handout: {lab} should be '{want}':\n{table}")
+    if "labs/04_shading_frequency/vertex_normals.cpp" not in rows.get("04_shading_frequency", ""):
+        fail(f"./sandbox progress in the handout does not name lab 04's C++ file:\n{table}")
+    print("progress in the handout: 01 passed, the others not started")
+
+
 def starter_then_correct(root, handout, lab, starters, solution_cpp):
     """The handout's check of `lab` fails with `starters` (root-relative files) put back, and
     passes with the lab's reference GLSL and its C++ files `solution_cpp` (of labs/solutions/)."""
@@ -161,6 +174,7 @@ def main():
                     os.path.join(handout, "shaders", "01_diffuse", "diffuse.glsl"))
         sandbox(handout, "check", "1")
         check_score(handout, "01_diffuse", want_full=True)
+        check_progress(handout)
 
         # Lab 04 has the student's C++ too, which a handout's GL worker renders with: correct
         # work in every lab, then lab 04's starter files, fail; its correct files pass.
