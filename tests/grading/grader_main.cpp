@@ -319,6 +319,9 @@ int runParent(const Arguments& a, const std::string& self) {
     RunSummary run;
     run.nothingSubmitted = !a.submission.empty();
     for (int lab : a.labs) {
+        // Several labs take a while: say which one is being graded (stderr: the table is stdout).
+        if (a.labs.size() > 1)
+            std::cerr << "grading " << labName(lab) << " (" << labs.size() + 1 << "/" << a.labs.size() << ")\n";
         labs.push_back(gradeLab(lab, a, self));
         if (a.submission.empty()) continue;
         const std::vector<std::string> missing = missingFiles(a.submission, lab);
