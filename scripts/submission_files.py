@@ -58,16 +58,26 @@ class FolderSource:
         self.path = path
         self.notes = []
         self.entries = []  # "/"-separated paths relative to the folder
+        try:
+            self.walk(path)
+        except (OSError, RecursionError) as e:  # a folder nested thousands deep, say
+            self.notes.append(f"the submission's folders could not all be searched ({type(e).__name__})")
+
+    def walk(self, path):
         seen = 0
         for folder, dirs, names in os.walk(path, followlinks=False):
             dirs[:] = sorted(d for d in dirs if d not in SKIPPED_FOLDERS)
+            seen += 1  # folders count too: a tree of empty folders is bounded as well
             for name in sorted(names):
                 seen += 1
                 if seen > MAX_ENTRIES:
                     self.notes.append(f"the submission has over {MAX_ENTRIES} files: the rest were not searched")
                     return
                 full = os.path.join(folder, name)
-                info = os.lstat(full)
+                try:
+                    info = os.lstat(full)
+                except OSError:
+                    continue
                 relative = os.path.relpath(full, path).replace(os.sep, "/")
                 if stat.S_ISLNK(info.st_mode):
                     self.notes.append(f"{relative} is a link: submit the file itself")
@@ -90,7 +100,7 @@ class ZipSource:
         try:
             self.zip = zipfile.ZipFile(path)
             infos = self.zip.infolist()
-        except (zipfile.BadZipFile, OSError, ValueError) as e:
+        except (zipfile.BadZipFile, OSError, ValueError, RuntimeError) as e:
             self.zip = None
             self.notes.append(f"{os.path.basename(path)} is not a readable zip ({e})")
             return
@@ -114,7 +124,8 @@ class ZipSource:
         try:
             with self.zip.open(self.members[entry]) as f:
                 return f.read(MAX_FILE_BYTES + 1)  # the declared size may lie: read at most this
-        except (zipfile.BadZipFile, OSError, ValueError, NotImplementedError, EOFError) as e:
+        except (zipfile.BadZipFile, OSError, ValueError, NotImplementedError, EOFError, RuntimeError) as e:
+            # RuntimeError: an encrypted member
             raise OSError(str(e))
 
 
@@ -132,15 +143,12 @@ def collect(root, labs, source_path, dest):
         candidates = sorted(by_name.get(name, []), key=lambda e: (-matching_tail(e, wanted), e.count("/"), e))
         chosen = None
         for entry in candidates:
-            if source.size(entry) > MAX_FILE_BYTES:
-                summary["notes"].append(f"{entry} is over {MAX_FILE_BYTES // 1024} kB: not a student file, ignored")
-                continue
             try:
-                data = source.read(entry)
+                data = None if source.size(entry) > MAX_FILE_BYTES else source.read(entry)
             except OSError as e:
                 summary["notes"].append(f"{entry} cannot be read ({e})")
                 continue
-            if len(data) > MAX_FILE_BYTES:
+            if data is None or len(data) > MAX_FILE_BYTES:
                 summary["notes"].append(f"{entry} is over {MAX_FILE_BYTES // 1024} kB: not a student file, ignored")
                 continue
             chosen = entry
