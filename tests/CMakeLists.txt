@@ -138,6 +138,13 @@ add_test(NAME mistakes
                  --root "${CMAKE_SOURCE_DIR}")
 set_tests_properties(mistakes PROPERTIES TIMEOUT 120)
 
+# Finding a student's files in what they handed in (scripts/submission_files.py), hostile
+# uploads included; no GL, no grader.
+add_test(NAME submission_files
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/grading/check_submission_files.py"
+                 --root "${CMAKE_SOURCE_DIR}")
+set_tests_properties(submission_files PROPERTIES TIMEOUT 120)
+
 # The student's loop in the terminal (scripts/student_loop.py): ./sandbox progress tells the
 # labs apart, ./sandbox watch re-checks on save and moves on to the next lab.
 add_test(NAME student_loop
