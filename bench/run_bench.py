@@ -2,14 +2,19 @@
 """Lab 00 through the framework against bench/bare_hello (the same work in plain GL).
 
     python3 bench/run_bench.py --build BUILD_DIR [--runs N]
+    python3 bench/run_bench.py --build BUILD_DIR --class [--class-size N] [--class-size-all N]
 
 For each headless back-end it runs both programs with SANDBOX_TIMINGS=1 and no DISPLAY:
 the default headless run (512x512, 1 frame, 3 views; wall time measured here), then
 --frames 60 at 512x512 and at 1280x720. Framework and bare runs alternate so that drift hits
 both. It prints medians and the ratios framework/bare next to the goals, and the largest
 channel difference between the two programs' PNGs. Exit 0 unless a program fails to run.
+With --class, only ./sandbox grade-class on generated classes (bench/make_class.py): 100
+submissions of labs 01-04 (goal: the whole run in at most 10 minutes, -j 2) and 20 of labs
+01-08, each with the whole run and the median per submission.
 """
 import argparse
+import json
 import os
 import re
 import resource
@@ -297,16 +302,74 @@ def bench_views(build, runs, env, scratch):
                 print(f"  {backend:7s} {lab} {view:16s} {m:7.1f} ms{verdict}")
 
 
+# Issue 12: a class of 100 submissions of labs 01-04 graded in at most 10 minutes here (-j 2).
+CLASS_SIZE, CLASS_LABS, CLASS_GOAL_S = 100, "1,2,3,4", 600.0
+CLASS_SIZE_ALL, CLASS_LABS_ALL = 20, "1,2,3,4,5,6,7,8"
+CLASS_JOBS = 2
+CLASS_TIMEOUT_S = 3600  # a hang of grade-class itself, not a speed limit
+
+
+def bench_class(build, env, scratch, size, labs, goal):
+    """A generated class (bench/make_class.py: correct, partial, broken, hanging, malicious and
+    empty submissions) graded by ./sandbox grade-class -j 2: the whole run, the median per
+    submission (each submission's own wall time, in its grade-class.json), per kind."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    root = os.path.dirname(here)
+    grader = os.path.join(build, "bin", "grader")
+    folder = os.path.join(scratch, f"class-{size}-{labs.replace(',', '')}")
+    os.makedirs(folder)
+    os.chmod(folder, 0o755)  # the jails' users pass through it, as through any folder of a grading machine
+    out = os.path.join(folder, "graded")
+    subprocess.run([sys.executable, os.path.join(here, "make_class.py"), os.path.join(folder, "class"), str(size),
+                    "--labs", labs, "--graded-into", out], check=True, stdout=subprocess.DEVNULL, env=env)
+    with open(os.path.join(folder, "class", "manifest.json"), encoding="utf-8") as f:
+        manifest = json.load(f)
+    command = [sys.executable, os.path.join(root, "scripts", "grade_class.py"), "--root", root, "--grader", grader,
+               os.path.join(folder, "class", "submissions"), "--out", out, "--labs", labs, "-j", str(CLASS_JOBS),
+               "--roster", os.path.join(folder, "class", "roster.csv")]
+    start = time.perf_counter()
+    done = subprocess.run(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                          timeout=CLASS_TIMEOUT_S)
+    wall = time.perf_counter() - start
+    if done.returncode not in (0, 1):
+        raise RunFailed(f"{' '.join(command)} exited with {done.returncode}:\n{done.stderr.rstrip()[-3000:]}")
+    seconds, by_kind, failed = [], {}, []
+    for sub in manifest["submissions"]:
+        state_path = os.path.join(out, "students", sub["students"][0], "grade-class.json")
+        with open(state_path, encoding="utf-8") as f:
+            state = json.load(f)
+        seconds.append(state["seconds"])
+        by_kind.setdefault(sub["kind"], []).append(state["seconds"])
+        if state["status"] != "graded":
+            failed.append(f"{sub['students'][0]} ({sub['kind']}): {state['status']}")
+    kinds = ", ".join(f"{k} {len(v)} x {median(v):.1f} s" for k, v in sorted(by_kind.items()))
+    verdict = "" if goal is None else f"   goal <= {goal:.0f} s " + ("met" if wall <= goal else "MISSED")
+    print(f"\n== grade-class: {size} generated submissions of labs {labs}, -j {CLASS_JOBS} ==")
+    print(f"  whole run {wall:7.1f} s{verdict}")
+    print(f"  per submission: median {median(seconds):.1f} s [{min(seconds):.1f}-{max(seconds):.1f}]; "
+          f"{wall / size:.1f} s of the whole run each")
+    print(f"  by kind (count x median): {kinds}")
+    print(f"  grader failures: {len(failed)}" + "".join(f"\n    {f}" for f in failed))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", required=True, help="the CMake build folder")
     parser.add_argument("--runs", type=int, default=9, help="measured runs per case (default 9)")
     parser.add_argument("--baseline-grader", help="an older build's bin/grader to time grading against")
+    parser.add_argument("--class", dest="klass", action="store_true",
+                        help=f"only grade-class: {CLASS_SIZE} generated submissions of labs {CLASS_LABS}, then "
+                             f"{CLASS_SIZE_ALL} of labs {CLASS_LABS_ALL}")
+    parser.add_argument("--class-size", type=int, default=CLASS_SIZE, help="submissions of labs 01-04")
+    parser.add_argument("--class-size-all", type=int, default=CLASS_SIZE_ALL,
+                        help="submissions of labs 01-08 (0: none)")
     args = parser.parse_args()
     if args.runs < 1:
         parser.error("--runs must be at least 1")
 
     build = os.path.abspath(args.build)
+    if args.klass:
+        return main_class(args, build, {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")})
     # The lab programs live in BUILD/bin (cmake/Lab.cmake); BUILD/labs/00_hello in older trees.
     lab = next((p for p in (os.path.join(build, "bin", "00_hello"), os.path.join(build, "labs", "00_hello"))
                 if os.path.isfile(p)), os.path.join(build, "bin", "00_hello"))
@@ -338,6 +401,23 @@ def main():
             bench_each_lab(build, args.runs, env, scratch)
             bench_views(build, args.runs, env, scratch)
     except RunFailed as error:
+        print(f"run_bench: {error}", file=sys.stderr)
+        return 1
+    print("\nload average at the end: %.2f %.2f %.2f" % os.getloadavg())
+    return 0
+
+
+def main_class(args, build, env):
+    print("load average at start: %.2f %.2f %.2f (on %d CPUs; a busy machine makes the numbers noisy)"
+          % (os.getloadavg() + (os.cpu_count() or 0,)))
+    try:
+        with tempfile.TemporaryDirectory(prefix="sandbox-bench-class-", dir="/tmp") as scratch:
+            if args.class_size > 0:
+                bench_class(build, env, scratch, args.class_size, CLASS_LABS,
+                            CLASS_GOAL_S if args.class_size == CLASS_SIZE else None)
+            if args.class_size_all > 0:
+                bench_class(build, env, scratch, args.class_size_all, CLASS_LABS_ALL, None)
+    except (RunFailed, subprocess.CalledProcessError, OSError) as error:
         print(f"run_bench: {error}", file=sys.stderr)
         return 1
     print("\nload average at the end: %.2f %.2f %.2f" % os.getloadavg())
