@@ -130,6 +130,14 @@ foreach(backend IN LISTS SANDBOX_HEADLESS_BACKENDS)
   set_tests_properties(grading.${backend} PROPERTIES ENVIRONMENT "SANDBOX_GL=${backend}" TIMEOUT 1800)
 endforeach()
 
+# A whole class (./sandbox grade-class, scripts/grade_class.py): a small generated class of every
+# kind of submission (bench/make_class.py) graded in parallel, checked against what each one is,
+# resumed, regraded where it changed; Gradescope's export; bad arguments.
+add_test(NAME grade_class
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/class/check_grade_class.py"
+                 --grader $<TARGET_FILE:grader>)
+set_tests_properties(grade_class PROPERTIES TIMEOUT 900)
+
 # The mistakes themselves, without GL or the grader: every tests/mistakes/ .patch applies to the
 # reference solutions and changes a student file, a corrupted one is refused, and
 # ./sandbox mistake writes one out as a submission.
