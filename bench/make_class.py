@@ -259,7 +259,7 @@ def gradescope_metadata(entries):
         for s in submitters:
             lines += [f"  - :name: {s['name']}", f"    :sid: '{s['sid']}'", f"    :email: {s['email']}"]
         lines.append(f"  :created_at: {created}")
-        lines.append("  :score: 0.0")
+        lines.append("  :score: !ruby/object:BigDecimal 18:0.0")  # as Gradescope writes a score
     return "\n".join(lines) + "\n"
 
 

@@ -179,11 +179,30 @@ def _export_folder(path):
     return inner[0] if len(inner) == 1 else None
 
 
-def _gradescope(export):
+def _yaml_loader():
+    """yaml's SafeLoader that reads a Ruby-tagged value (Gradescope writes a score as
+    `!ruby/object:BigDecimal 18:0.5E1`) as the plain value under the tag."""
     import yaml  # python3-yaml (scripts/install-deps)
+
+    class Loader(yaml.SafeLoader):
+        pass
+
+    def untagged(loader, suffix, node):
+        if isinstance(node, yaml.MappingNode):
+            return loader.construct_mapping(node)
+        if isinstance(node, yaml.SequenceNode):
+            return loader.construct_sequence(node)
+        return loader.construct_scalar(node)
+
+    Loader.add_multi_constructor("!", untagged)
+    return Loader
+
+
+def _gradescope(export):
+    import yaml
     try:
         with open(os.path.join(export, METADATA), encoding="utf-8") as f:
-            metadata = _plain(yaml.safe_load(f) or {})
+            metadata = _plain(yaml.load(f, Loader=_yaml_loader()) or {})
     except (OSError, UnicodeDecodeError, yaml.YAMLError) as e:
         raise RosterError(f"{os.path.join(export, METADATA)}: cannot be read ({e})")
     if not isinstance(metadata, dict):

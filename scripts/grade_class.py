@@ -191,7 +191,8 @@ class Progress:
                 if self.done == self.total:
                     self.stream.write("\n")
             else:
-                self.stream.write(f"{head}  {label}: {outcome} ({seconds:.1f} s)\n")
+                took = "" if skipped else f" ({seconds:.1f} s)"
+                self.stream.write(f"{head}  {label}: {outcome}{took}\n")
             self.stream.flush()
 
 
@@ -294,6 +295,10 @@ class Grader:
             kill_tree(proc.pid)
 
 
+def interrupted(signum, frame):
+    raise KeyboardInterrupt
+
+
 def read_json(path):
     try:
         with open(path, encoding="utf-8") as f:
@@ -322,16 +327,22 @@ def number(x):
     return int(x) if float(x).is_integer() else round(float(x), 2)
 
 
+def text(value):
+    """A cell a spreadsheet does not take for a formula: a student's name, a file name in a
+    note, may start with = + - @ (OWASP's CSV injection)."""
+    return "'" + value if isinstance(value, str) and value[:1] in ("=", "+", "-", "@", "\t", "\r") else value
+
+
 def write_grades(path, rows, lab_names, lab_max):
     with open(path, "w", encoding="utf-8", newline="") as f:
         w = csv.writer(f)
         w.writerow(list(ID_COLUMNS) + lab_names + list(TOTAL_COLUMNS))
         for r in rows:
-            w.writerow([r["id"], r["name"], r["email"]] +
+            w.writerow([text(r["id"]), text(r["name"]), text(r["email"])] +
                        ["" if r["points"] is None else number(r["points"].get(lab, (0, 0))[0]) for lab in lab_names] +
                        ["" if r["points"] is None else number(r["total"]),
                         number(sum(lab_max.get(lab, 0) for lab in lab_names)) if lab_max else "",
-                        r["status"], r["missing_files"], "; ".join(r["notes"]), r["report"]])
+                        r["status"], r["missing_files"], text("; ".join(r["notes"])), r["report"]])
 
 
 def parse_arguments(argv):
@@ -415,6 +426,7 @@ def grade_class(a):
         return name, state
 
     pool = concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs)
+    signal.signal(signal.SIGTERM, interrupted)  # as Ctrl-C: the graders are stopped, not left behind
     try:
         for name, state in pool.map(one, units):
             states[name] = state
