@@ -15,7 +15,8 @@ what was done (the mistake, the attack, the labs left out), the labs whose files
 The kinds (KINDS, drawn with their weights unless --kinds gives the cycle to follow):
   correct     the reference solutions
   partial     the solutions with one or two labs' files left out
-  mistake     a typical mistake of tests/mistakes/ (tests/grading/mistakes.py applies it)
+  mistake     a typical mistake of tests/mistakes/ (tests/grading/mistakes.py applies it);
+              as in a real class, most of them are one of two mistakes drawn for the class
   compile     a shader that does not compile (a line that is not GLSL added to one)
   hang        a function that never returns: a shader loop that never ends, or lab 04's C++
               infinite_loop mistake
@@ -45,6 +46,7 @@ FORMATS = ("mirrored", "flat", "zip-mirrored", "zip-flat", "nested", "zip-nested
 TAMPER_KEYS = ("link", "other_lab")
 MARKS = os.path.join(tempfile.gettempdir(), "sandbox-class-marks")
 HANG_NAMES = ("infinite_loop",)
+POPULAR_MISTAKES, POPULAR_SHARE = 2, 0.6
 FIRST_NAMES = ("Ada", "Bo", "Chen", "Dana", "Eli", "Fatima", "Goro", "Hana", "Ivan", "Jia", "Kofi", "Lena",
                "Mei", "Noor", "Omar", "Pia", "Quinn", "Ravi", "Sara", "Tomas", "Uma", "Vik", "Wen", "Xiu", "Yara",
                "Zoe")
@@ -113,6 +115,8 @@ class Maker:
         self.hangs = [m for m in every if m.name.endswith(HANG_NAMES)]
         self.mistakes = [m for m in every if m not in self.hangs and "compile" not in m.name]
         self.attacks = candidates(os.path.join(ROOT, "tests", "tamper"), labs)
+        # A class shares its misconceptions: most mistaken submissions make one of a few.
+        self.popular = rng.sample(self.mistakes, min(POPULAR_MISTAKES, len(self.mistakes)))
         self.shaders = [p for p in self.files if p.endswith(".glsl")]
 
     def solutions(self):
@@ -141,7 +145,8 @@ class Maker:
             files = {p: t for p, t in files.items() if lab_of(p) not in drop}
             return files, links, {"left_out_labs": sorted(drop)}
         if kind == "mistake" and self.mistakes:
-            m = self.pick(self.mistakes, wanted)
+            common = not wanted and self.rng.random() < POPULAR_SHARE
+            m = self.pick(self.popular if common else self.mistakes, wanted)
             return self.apply(m, files), links, {"mistake": m.full_name,
                                                  "fails": [t for t, _ in m.expectations]}
         if kind == "compile":

@@ -18,6 +18,7 @@ import json
 import os
 import re
 import resource
+import shutil
 import statistics
 import struct
 import subprocess
@@ -317,6 +318,7 @@ def bench_class(build, env, scratch, size, labs, goal):
     root = os.path.dirname(here)
     grader = os.path.join(build, "bin", "grader")
     folder = os.path.join(scratch, f"class-{size}-{labs.replace(',', '')}")
+    shutil.rmtree(folder, ignore_errors=True)  # a kept folder of an earlier run: graded afresh
     os.makedirs(folder)
     os.chmod(folder, 0o755)  # the jails' users pass through it, as through any folder of a grading machine
     out = os.path.join(folder, "graded")
@@ -363,6 +365,8 @@ def main():
     parser.add_argument("--class-size", type=int, default=CLASS_SIZE, help="submissions of labs 01-04")
     parser.add_argument("--class-size-all", type=int, default=CLASS_SIZE_ALL,
                         help="submissions of labs 01-08 (0: none)")
+    parser.add_argument("--class-keep", help="grade the classes in this new folder and keep it (class.html, "
+                                             "grades.csv), instead of a temporary one")
     args = parser.parse_args()
     if args.runs < 1:
         parser.error("--runs must be at least 1")
@@ -411,12 +415,21 @@ def main_class(args, build, env):
     print("load average at start: %.2f %.2f %.2f (on %d CPUs; a busy machine makes the numbers noisy)"
           % (os.getloadavg() + (os.cpu_count() or 0,)))
     try:
-        with tempfile.TemporaryDirectory(prefix="sandbox-bench-class-", dir="/tmp") as scratch:
+        scratch = os.path.abspath(args.class_keep) if args.class_keep else \
+            tempfile.mkdtemp(prefix="sandbox-bench-class-", dir="/tmp")
+        os.makedirs(scratch, exist_ok=True)
+        os.chmod(scratch, 0o755)
+        try:
             if args.class_size > 0:
                 bench_class(build, env, scratch, args.class_size, CLASS_LABS,
                             CLASS_GOAL_S if args.class_size == CLASS_SIZE else None)
             if args.class_size_all > 0:
                 bench_class(build, env, scratch, args.class_size_all, CLASS_LABS_ALL, None)
+        finally:
+            if args.class_keep:
+                print(f"\nkept {scratch} (each class's graded/class.html and grades.csv)")
+            else:
+                shutil.rmtree(scratch, ignore_errors=True)
     except (RunFailed, subprocess.CalledProcessError, OSError) as error:
         print(f"run_bench: {error}", file=sys.stderr)
         return 1

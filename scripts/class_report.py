@@ -2,7 +2,8 @@
 """class.html: what a class's grading says to the lecturer (grade_class.py writes it).
 
 One self-contained page (inline CSS and SVG, no JavaScript):
-- what to re-teach: the tests that most of the class got wrong, with their most common likely
+- what to re-teach: the tests that most of the class got wrong (the image comparisons aside:
+  they show where a view went wrong, the others say what), with their most common likely
   mistake;
 - per lab, a histogram of its scores, then per test the share of the class that failed it,
   the most common "Likely mistake:" line among its failures (count and share), and the worst
@@ -27,7 +28,7 @@ DID_NOT_RUN = re.compile(r"cannot be built|does not compile|failed to compile|fa
                          r"cannot include|timed out|crashed|"
                          r"stopped with exit code|could not run|not graded:")
 IMAGE_MESSAGE = "differ from the reference"  # an image test's first line: pixels, not a reason
-RETEACH_SHARE = 0.25   # a test that at least this share of the class got wrong is worth re-teaching
+RETEACH_SHARE = 0.10   # a test that at least this share of the class got wrong is worth re-teaching
 RETEACH_MOST = 8
 BINS = 10
 MESSAGE_CHARS = 160
@@ -139,6 +140,7 @@ class TestStats:
         self.mistakes = collections.Counter()  # likely mistakes named, per failure
         self.messages = collections.Counter()  # first lines of the wrong answers that name none
         self.worst = None  # (differing, student folder, image path, label)
+        self.compares_images = False  # its failures show Expected | Yours | Difference
 
     @property
     def wrong(self):
@@ -195,6 +197,7 @@ def collect_stats(out, table, lab_names, results):
             if t.get("status") == "passed":
                 continue
             s.add_failure(t.get("output", ""))
+            s.compares_images = s.compares_images or bool((t.get("extra_data") or {}).get("images"))
             for image in ((t.get("extra_data") or {}).get("images") or []):
                 differing = image.get("differing")
                 if not isinstance(differing, (int, float)):
@@ -236,7 +239,7 @@ def mistake_cell(s):
     message = s.common_message()
     if message:
         text, count = message
-        return (f'<span class="muted">no likely mistake named; the most common message ({count} of its '
+        return (f'<span class="muted">no likely mistake named; the most common message ({count} of '
                 f'{s.failed} failures):</span> {esc(text)}')
     if s.wrong:
         return '<span class="muted">no likely mistake named</span>'
@@ -254,14 +257,17 @@ def image_cell(out, table, s, index):
 
 
 def reteach_list(stats, lab_names):
-    ranked = sorted((s for lab in lab_names for s in stats[lab] if s.wrong and s.share(s.wrong) >= RETEACH_SHARE),
+    ranked = sorted((s for lab in lab_names for s in stats[lab]
+                     if s.wrong and s.share(s.wrong) >= RETEACH_SHARE and not s.compares_images),
                     key=lambda s: (-s.share(s.wrong), s.lab, s.name))
     page = ['<div class="reteach"><h2>What to re-teach</h2>']
     if not ranked:
-        page.append(f"<p>No test was answered wrongly by {100 * RETEACH_SHARE:.0f}% of the class or more.</p></div>")
+        page.append(f"<p>No test (besides the image comparisons) was answered wrongly by {100 * RETEACH_SHARE:.0f}% "
+                    "of the class or more.</p></div>")
         return page
     page.append(f'<p class="legend">The tests that {100 * RETEACH_SHARE:.0f}% of the class or more answered '
-                'wrongly (code that did not compile, hung or crashed is not counted here), most first.</p><ol>')
+                'wrongly, most first: code that did not compile, hung or crashed is not counted here, and the '
+                'image comparisons, which show where a view went wrong, are in the tables below.</p><ol>')
     for s in ranked[:RETEACH_MOST]:
         found = s.likely() or s.common_message()
         why = f" — {'likely mistake' if s.likely() else 'most common message'}: {esc(found[0])}" if found else ""
