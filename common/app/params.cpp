@@ -1,5 +1,7 @@
 #include "app/params.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -79,9 +81,46 @@ bool parseValue(const std::string& text, Params::Value& value) {
 
 }  // namespace
 
-void Params::declare(const std::string& name, Value defaultValue, const std::string& description) {
+void Params::declare(const std::string& name, Value defaultValue, const std::string& description,
+                     std::optional<Range> range) {
     if (!entries_.count(name)) order_.push_back(name);
-    entries_[name] = {defaultValue, description};
+    entries_[name] = {defaultValue, description, defaultValue, range};
+}
+
+Params::Range Params::range(const std::string& name) const {
+    constexpr float kSpanPerDefault = 4.0f, kMinSpan = 1.0f, kMinWholeSpan = 10.0f;
+    const Entry& e = entry(name);
+    if (e.range) return *e.range;
+    float d = 0.0f, minSpan = kMinSpan;
+    bool symmetric = false;
+    if (auto f = std::get_if<float>(&e.defaultValue)) d = *f;
+    else if (auto i = std::get_if<int>(&e.defaultValue)) d = float(*i), minSpan = kMinWholeSpan;
+    else if (auto v = std::get_if<glm::vec3>(&e.defaultValue)) {
+        d = std::max({std::abs(v->x), std::abs(v->y), std::abs(v->z)});
+        symmetric = true;
+    }
+    const float span = std::max(minSpan, kSpanPerDefault * std::abs(d));
+    return {symmetric || d < 0.0f ? -span : 0.0f, span};
+}
+
+bool Params::isColour(const std::string& name) const {
+    const Entry& e = entry(name);
+    if (!std::holds_alternative<glm::vec3>(e.value)) return false;
+    if (name == "kd" || name == "ks" || name == "ka") return true;
+    std::string text = name + " " + e.description;
+    std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
+    for (const char* word : {"colour", "color", "rgb"})
+        if (text.find(word) != std::string::npos) return true;
+    return false;
+}
+
+void Params::setValue(const std::string& name, const Value& value) {
+    auto it = entries_.find(name);
+    if (it == entries_.end()) throw std::logic_error("parameter '" + name + "' was never declared");
+    if (it->second.value.index() != value.index())
+        throw std::logic_error("parameter '" + name + "' is a " + typeName(it->second.value) + ", not a " +
+                               typeName(value));
+    it->second.value = value;
 }
 
 void Params::set(const std::string& assignment) {

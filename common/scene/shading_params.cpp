@@ -6,7 +6,8 @@ void declareShadingParams(Params& params, ShadingStage stage, const Lighting& de
     params.declare(param::kKd, defaults.material.kd, "k_d, the diffuse coefficient per RGB channel");
     if (stage >= ShadingStage::Specular) {
         params.declare(param::kKs, defaults.material.ks, "k_s, the specular coefficient per RGB channel");
-        params.declare(param::kP, defaults.material.p, "p, the exponent of max(0, n.h)^p (100-200 in Blinn-Phong)");
+        params.declare(param::kP, defaults.material.p, "p, the exponent of max(0, n.h)^p (100-200 in Blinn-Phong)",
+                       Params::Range{1.0f, 500.0f});
     }
     if (stage >= ShadingStage::Ambient) {
         params.declare(param::kKa, defaults.material.ka, "k_a, the ambient coefficient per RGB channel");

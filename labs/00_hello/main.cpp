@@ -27,7 +27,8 @@ public:
                 {"depth", "the depth buffer as grey: near is dark, far is light"}};
     }
     void declareParams(sandbox::Params& params) override {
-        params.declare("angle", 0.0f, "turn the cards about world +y, in degrees");
+        params.declare("angle", 0.0f, "turn the cards about world +y, in degrees",
+                       sandbox::Params::Range{-180.0f, 180.0f});
     }
     void setup(sandbox::App& app) override {
         // A unit card: makePlane lies in y = 0, facing +y; turned to face the camera (+z).

@@ -61,7 +61,8 @@ protected:
     }
     void declareLabParams(sandbox::Params& params) override {
         params.declare(kEnvParam, std::string(), "a lat-long panorama file (.hdr, .exr, .png, .jpg; empty: the outdoor one)");
-        params.declare(kExposureParam, 0.0f, "for .hdr and .exr panoramas: brighter by 2^exposure before tone mapping");
+        params.declare(kExposureParam, 0.0f, "for .hdr and .exr panoramas: brighter by 2^exposure before tone mapping",
+                       sandbox::Params::Range{-4.0f, 4.0f});
     }
     void setupLab(sandbox::App& app) override {
         glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);  // filter across face edges, no seams

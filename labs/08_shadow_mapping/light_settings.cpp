@@ -29,11 +29,15 @@ void declareLightParams(sandbox::Params& params) {
     params.declare(kLightType, std::string("directional"), "directional (orthographic light camera) or spot (perspective)");
     params.declare(kLightDir, kLightDirection, "directional: the direction towards the light (world space)");
     params.declare(kLightSize, kDefaultLightSize, "the area light's side (world units) for soft and ray_traced; 0: a point light");
-    params.declare(kMapSize, kDefaultMapSize, "the shadow map's size in texels (square)");
+    params.declare(kMapSize, kDefaultMapSize, "the shadow map's size in texels (square)",
+                   sandbox::Params::Range{16.0f, 4096.0f});
     params.declare(kBiasMode, std::string("slope"), "none, constant (bias) or slope (bias + slope_bias tan(theta))");
-    params.declare(kBias, kDefaultBias, "the constant bias, in shadow-map depth (0..1)");
-    params.declare(kSlopeBias, kDefaultSlopeBias, "the slope-scaled bias's factor on tan(theta)");
-    params.declare(kPcf, kDefaultPcfRadius, "PCF's kernel radius in texels (result view)");
+    params.declare(kBias, kDefaultBias, "the constant bias, in shadow-map depth (0..1)",
+                   sandbox::Params::Range{0.0f, 0.02f});
+    params.declare(kSlopeBias, kDefaultSlopeBias, "the slope-scaled bias's factor on tan(theta)",
+                   sandbox::Params::Range{0.0f, 0.02f});
+    params.declare(kPcf, kDefaultPcfRadius, "PCF's kernel radius in texels (result view)",
+                   sandbox::Params::Range{0.0f, 5.0f});
 }
 
 LightSettings lightSettings(const sandbox::Params& params) {

@@ -104,3 +104,35 @@ TEST(Params, BadAssignmentsNameTheArgument) {
     EXPECT_USAGE_ERROR_MENTIONS(p.set("kd"), "expected name=value");
     EXPECT_FLOAT_EQ(p.getFloat("p"), 150.0f);  // a rejected value leaves the old one
 }
+
+TEST(Params, WhatThePanelShows) {
+    Params p;
+    p.declare("kd", glm::vec3(0.5f), "diffuse coefficient");
+    p.declare("p", 150.0f, "exponent", Params::Range{1.0f, 500.0f});
+    p.declare("I", 20.0f, "intensity");
+    p.declare("offset", -0.1f, "a shift");
+    p.declare("n", 4, "count");
+    p.declare("light", glm::vec3(-2.5f, 3.0f, 4.0f), "the light's position");
+    p.declare("Ia", glm::vec3(0.2f), "ambient light per RGB channel");
+    EXPECT_EQ(p.names(), (std::vector<std::string>{"kd", "p", "I", "offset", "n", "light", "Ia"}));
+    // The declared range, else [0, max(1, 4d)] ([-s, s] for negative defaults and vec3s).
+    EXPECT_FLOAT_EQ(p.range("p").min, 1.0f);
+    EXPECT_FLOAT_EQ(p.range("p").max, 500.0f);
+    EXPECT_FLOAT_EQ(p.range("I").min, 0.0f);
+    EXPECT_FLOAT_EQ(p.range("I").max, 80.0f);
+    EXPECT_FLOAT_EQ(p.range("offset").min, -1.0f);
+    EXPECT_FLOAT_EQ(p.range("offset").max, 1.0f);
+    EXPECT_FLOAT_EQ(p.range("n").max, 16.0f);
+    EXPECT_FLOAT_EQ(p.range("light").min, -16.0f);
+    EXPECT_TRUE(p.isColour("kd"));
+    EXPECT_TRUE(p.isColour("Ia"));
+    EXPECT_FALSE(p.isColour("light"));
+    EXPECT_FALSE(p.isColour("p"));
+
+    p.setValue("I", 5.0f);
+    EXPECT_FLOAT_EQ(p.getFloat("I"), 5.0f);
+    EXPECT_EQ(std::get<float>(p.defaultValue("I")), 20.0f);
+    EXPECT_EQ(p.description("I"), "intensity");
+    EXPECT_THROW(p.setValue("I", 5), std::logic_error);  // an int for a float
+    EXPECT_THROW(p.setValue("nope", 1.0f), std::logic_error);
+}
