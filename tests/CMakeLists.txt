@@ -117,6 +117,25 @@ endif()
 set_target_properties(grader_gl_worker PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set_target_properties(grader PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
+# Every lab survives a second setup() (the window's panel re-runs it when a parameter
+# changes): the same pictures, no GL objects piling up. Links every lab, as the grader does.
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/resetup")
+  sandbox_add_test_program(cli_resetup_tests resetup)
+  target_include_directories(cli_resetup_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/gl")
+  foreach(lab IN LISTS lab_targets)
+    target_link_libraries(cli_resetup_tests PRIVATE lab_${lab})
+  endforeach()
+  sandbox_add_backend_tests(cli.resetup cli_resetup_tests 600)
+endif()
+
+# The window's panel under an Xvfb of its own, driven by xdotool (keys, clicks), pictures by ImageMagick.
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/window")
+  add_test(NAME cli.window_panel
+           COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/window/check_panel.py" "${CMAKE_BINARY_DIR}/bin"
+                   "${CMAKE_SOURCE_DIR}")
+  set_tests_properties(cli.window_panel PROPERTIES TIMEOUT 600)
+endif()
+
 # The grader's own proof that it can fail (solutions full marks, starters less, every
 # mistake in tests/mistakes/ caught by name), under each headless back-end. Debian's python3
 # has python3-jsonschema.

@@ -6,8 +6,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <deque>
 #include <iostream>
 
+#include "app/panel.h"
 #include "core/error.h"
 #include "core/paths.h"
 #include "framebuffer/framebuffer.h"
@@ -141,47 +143,175 @@ void App::runHeadless(Lab& lab, const std::vector<View>& views) {
     if (timingsWanted()) std::cerr << "timing frame_ms " << median(frameMs) << "\n";
 }
 
+void App::setupAgain(Lab& lab) {
+    std::deque<Program> earlier = std::move(programs_);
+    programs_.clear();
+    try {
+        lab.setup(*this);
+    } catch (...) {
+        // The lab may hold programs of either setup: both stay until a setup succeeds.
+        failedSetups_.push_back(std::move(earlier));
+        throw;
+    }
+    failedSetups_.clear();
+}
+
+std::vector<std::string> App::shaderErrors() const {
+    std::vector<std::string> errors;
+    for (const Program& p : programs_)
+        if (!p.lastError().empty()) errors.push_back(p.lastError());
+    return errors;
+}
+
+namespace {
+
+constexpr int kHideKey = GLFW_KEY_H, kSolutionKey = GLFW_KEY_Y, kCameraKey = GLFW_KEY_C;
+constexpr size_t kFrameTimeWindow = 60;  // the panel's frame time: the median of this many
+
+// The shader files a student edits in `lab` (root-relative), for the panel.
+std::vector<std::string> labStudentFiles(const std::string& lab) {
+    std::vector<std::string> files;
+    for (const std::string& f : studentFiles())
+        if (f.rfind(lab + "/", 0) == 0) files.push_back(f);
+    return files;
+}
+
+}  // namespace
+
 void App::runWindow(Lab& lab, const std::vector<View>& views) {
     size_t current = 0;
     bool screenshot = false;
+    // Asked for by a key or the panel; applied before the next frame.
+    bool paramsChanged = false, toggleSolution = false, resetCamera = false;
+    std::unique_ptr<Panel> panel;
+    if (context_.nativeWindow()) panel = std::make_unique<Panel>(context_, options_.panel);
+    auto selectView = [&](size_t index) {
+        if (index >= views.size()) return;
+        current = index;
+        std::cout << "view " << views[current].name << ": " << views[current].description << "\n";
+    };
     WindowCallbacks callbacks;
     callbacks.onKey = [&](int key) {
+        if (panel && panel->wantsText()) return;  // typed into a text field
         if (key == GLFW_KEY_ESCAPE) context_.requestClose();
         else if (key == GLFW_KEY_R) reloadPrograms(true);
         else if (key == GLFW_KEY_S) screenshot = true;
-        else if (key >= kFirstViewKey && key < kFirstViewKey + kMaxViewKeys) {
-            const size_t index = size_t(key - kFirstViewKey);
-            if (index < views.size()) {
-                current = index;
-                std::cout << "view " << views[current].name << ": " << views[current].description << "\n";
-            }
-        }
+        else if (key == kHideKey && panel) panel->toggle();
+        else if (key == kSolutionKey) toggleSolution = true;
+        else if (key == kCameraKey) resetCamera = true;
+        else if (key >= kFirstViewKey && key < kFirstViewKey + kMaxViewKeys) selectView(size_t(key - kFirstViewKey));
     };
     callbacks.onDrag = [&](double dx, double dy, bool) {
+        if (panel && panel->wantsMouse()) return;
         camera_.orbit(float(-dx) * kOrbitDegreesPerPixel, float(dy) * kOrbitDegreesPerPixel);
     };
-    callbacks.onScroll = [&](double dy) { camera_.zoom(std::pow(kZoomPerScrollStep, float(dy))); };
+    callbacks.onScroll = [&](double dy) {
+        if (panel && panel->wantsMouse()) return;
+        camera_.zoom(std::pow(kZoomPerScrollStep, float(dy)));
+    };
     callbacks.onResize = [&](int w, int h) {
         width_ = std::max(w, 1);
         height_ = std::max(h, 1);
     };
     context_.setCallbacks(callbacks);
+
+    PanelModel model;
+    model.lab = lab.name();
+    model.summary = lab.summary();
+    model.filesToEdit = labStudentFiles(lab.name());
+    model.solutionAvailable = isDirectory(sourceRoot() + "/shaders/solutions");
+    for (const View& v : views) model.views.push_back(v.name + ": " + v.description);
+
+    // Re-runs the lab's setup for a change of parameters, shader root or camera, keeping the
+    // orbit unless the camera is reset. A change the lab rejects (it throws) is undone.
+    Params applied = params_;
+    auto applyChanges = [&] {
+        if (!paramsChanged && !toggleSolution && !resetCamera) return;
+        if (!toggleSolution && !shaderErrors().empty()) {
+            // setup() would fail on the broken file: the change waits until it compiles.
+            model.notice = "applies when the shaders compile";
+            return;
+        }
+        if (toggleSolution && !model.solutionAvailable) {
+            model.notice = "no reference solutions in a handout: ./sandbox check N compares yours with the reference images";
+            toggleSolution = false;
+            return;
+        }
+        const OrbitCamera kept = camera_;
+        auto setupAndPickCamera = [&] {
+            setupAgain(lab);
+            bindScreen();
+            lab.render(*this, views[current]);  // the lab puts the view's camera in place
+            if (!resetCamera) camera_ = kept;
+        };
+        if (toggleSolution) {
+            options_.solution = !options_.solution;
+            configureShaderPaths(options_);
+        }
+        try {
+            setupAndPickCamera();
+            applied = params_;
+            model.notice = toggleSolution ? (options_.solution ? "reference shaders" : "your shaders") : "";
+        } catch (const std::exception& e) {
+            model.notice = std::string("not applied: ") + e.what();
+            std::cerr << model.notice << "\n";
+            params_ = applied;
+            if (toggleSolution) {
+                options_.solution = !options_.solution;
+                configureShaderPaths(options_);
+            }
+            setupAndPickCamera();  // what worked before; throws on if that fails too
+        }
+        paramsChanged = toggleSolution = resetCamera = false;
+    };
+
+    std::deque<double> frameMs;  // loop periods, for the panel
+    std::vector<double> timedMs;  // SANDBOX_TIMINGS=1: render + panel, finished
+    const bool timings = timingsWanted();
     std::cout << "view " << views[current].name << ": " << views[current].description << "\n";
+    auto lastStart = Clock::now();
     while (!context_.shouldClose()) {
+        const auto start = Clock::now();
+        frameMs.push_back(std::chrono::duration<double, std::milli>(start - lastStart).count());
+        lastStart = start;
+        if (frameMs.size() > kFrameTimeWindow) frameMs.pop_front();
         context_.pollEvents();
         reloadPrograms(false);
+        applyChanges();
+        const auto startRender = Clock::now();
         renderFrame(lab, views[current]);
         // --frames N closes the window after N frames and saves the last one, as headless does.
+        // The screen is read before the panel is drawn: no saved picture contains it.
         const bool lastFrame = options_.frames > 0 && frame_ >= options_.frames;
         if (screenshot || lastFrame) {
             const std::string path = outputPath(views[current]);
             writePng(path, readScreen());
             std::cout << "saved " << path << "\n";
+            model.notice = "saved " + path;
             screenshot = false;
+        }
+        if (panel) {
+            Framebuffer::bindDefault(width_, height_);
+            model.currentView = current;
+            model.solution = options_.solution;
+            model.frameMs = median({frameMs.begin(), frameMs.end()});
+            model.errors = shaderErrors();
+            const PanelRequests asked = panel->draw(model, params_);
+            if (!asked.changedParams.empty()) paramsChanged = true;
+            if (asked.view >= 0) selectView(size_t(asked.view));
+            resetCamera |= asked.resetCamera;
+            toggleSolution |= asked.toggleSolution;
+            screenshot |= asked.screenshot;
+            if (asked.reload) reloadPrograms(true);
+        }
+        if (timings) {
+            glFinish();
+            timedMs.push_back(msSince(startRender));
         }
         context_.swapBuffers();
         if (lastFrame) break;
     }
+    if (timings) std::cerr << "timing frame_ms " << median(timedMs) << "\n";
 }
 
 std::vector<Image> renderLabViews(Lab& lab, Context& context, const std::vector<std::string>& views,

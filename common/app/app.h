@@ -74,6 +74,14 @@ public:
     // Binds the screen and draws one frame of `view`.
     void renderFrame(Lab& lab, const View& view);
 
+    // Runs lab.setup(*this) again, as the window does after a parameter or the shader root
+    // changed. The programs the earlier setup loaded are dropped once the new one returned;
+    // when it throws they stay (the lab may hold either) and the exception goes on.
+    void setupAgain(Lab& lab);
+    size_t programCount() const { return programs_.size(); }
+    // The error of each program whose last reload failed ("file:line: message" lines).
+    std::vector<std::string> shaderErrors() const;
+
 private:
     void reloadPrograms(bool force);
     std::string outputPath(const View& view) const;
@@ -84,6 +92,8 @@ private:
     int width_, height_;
     std::unique_ptr<Framebuffer> screen_;  // headless only
     std::deque<Program> programs_;         // deque: references stay valid as it grows
+    // Earlier setups' programs, kept while a later setup failed (setupAgain).
+    std::vector<std::deque<Program>> failedSetups_;
     OrbitCamera camera_;
     int frame_ = 0;
 };

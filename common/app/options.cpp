@@ -54,6 +54,7 @@ Options parseOptions(int argc, const char* const* argv) {
         else if (a == "--view") o.view = value();
         else if (a == "--list-views") o.listViews = true;
         else if (a == "--set") o.sets.push_back(value());
+        else if (a == "--no-panel") o.panel = false;
         else if (a == "--info") o.info = true;
         else if (a == "--help" || a == "-h") o.help = true;
         else throw UsageError(a + ": unknown option (see --help)");
@@ -78,10 +79,12 @@ std::string usage(const std::string& program) {
   --view NAME         render only this view
   --list-views        list the views and exit
   --set NAME=VALUE    set a lab parameter (see below)
+  --no-panel          window: start with the panel hidden (H shows it)
   --info              print GL_VERSION, GL_RENDERER and the back-end, then exit
   --help              this text
 Window keys: drag to orbit, scroll to zoom, 1-9 switch views, R reload shaders,
-S save a screenshot, Esc quit.
+S save a screenshot, H hide/show the panel, Y yours/reference shaders, C reset the
+camera, Esc quit. The panel sets the parameters (--set) and shows shader errors.
 Exit codes: 0 ok, 2 bad usage, 3 shader error, 4 no GL context.
 )";
 }

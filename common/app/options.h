@@ -21,6 +21,7 @@ struct Options {
     std::string view;
     bool listViews = false;
     std::vector<std::string> sets;  // name=value, checked against the lab's Params
+    bool panel = true;    // window: show the panel (--no-panel starts with it hidden)
     bool info = false;
     bool help = false;
 };

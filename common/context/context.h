@@ -53,6 +53,8 @@ public:
     virtual void swapBuffers() {}
     virtual void setCallbacks(const WindowCallbacks&) {}
     virtual void requestClose() {}
+    // The back-end's window (a GLFWwindow* for glfw), for a UI toolkit; nullptr headless.
+    virtual void* nativeWindow() const { return nullptr; }
     // Size of the default framebuffer in pixels (window) or the requested size (headless).
     virtual void framebufferSize(int& w, int& h) const = 0;
 };

@@ -53,6 +53,7 @@ public:
     void setCallbacks(const WindowCallbacks& callbacks) override { callbacks_ = callbacks; }
     void requestClose() override { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
     void framebufferSize(int& w, int& h) const override { glfwGetFramebufferSize(window_, &w, &h); }
+    void* nativeWindow() const override { return window_; }
 
 private:
     static GlfwContextImpl& self(GLFWwindow* w) {

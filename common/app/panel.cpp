@@ -1,0 +1,218 @@
+#include "app/panel.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_stdlib.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "context/context.h"
+
+namespace sandbox {
+namespace {
+
+constexpr const char* kGlslVersion = "#version 330 core";
+constexpr float kBackgroundAlpha = 0.85f;
+constexpr float kItemWidth = 170.0f;
+constexpr float kMargin = 8.0f;
+constexpr int kDragStepsPerRange = 200;  // a vec3 drag moves its range in this many pixels
+// SANDBOX_PANEL_WIDGETS=FILE writes where each parameter's widget is, once the layout has
+// settled (this many frames), for tests that click them: "name x0 y0 x1 y1" in window pixels.
+constexpr int kLayoutSettledFrames = 3;
+const ImVec4 kErrorColour(1.0f, 0.35f, 0.3f, 1.0f);
+const ImVec4 kNoteColour(0.7f, 0.7f, 0.7f, 1.0f);
+
+// As --help shows it (params.cpp), with text in quotes so that an empty one shows.
+std::string formatValue(const Params::Value& v) {
+    std::ostringstream out;
+    if (auto f = std::get_if<float>(&v)) out << *f;
+    else if (auto i = std::get_if<int>(&v)) out << *i;
+    else if (auto b = std::get_if<bool>(&v)) out << (*b ? "true" : "false");
+    else if (auto t = std::get_if<std::string>(&v)) out << '"' << *t << '"';
+    else {
+        const glm::vec3 c = std::get<glm::vec3>(v);
+        out << c.x << "," << c.y << "," << c.z;
+    }
+    return out.str();
+}
+
+void tooltip(const std::string& text) {
+    if (!ImGui::IsItemHovered()) return;
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30.0f);
+    ImGui::TextUnformatted(text.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+}
+
+}  // namespace
+
+Panel::Panel(Context& context, bool visible) : visible_(visible) {
+    auto* window = static_cast<GLFWwindow*>(context.nativeWindow());
+    if (!window) throw std::logic_error("Panel: the context has no window");
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // the panel's place is fixed; no imgui.ini in the working folder
+    io.LogFilename = nullptr;
+    ImGui::StyleColorsDark();
+    // After the context's callbacks: ImGui's call them first, then see the event itself.
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init(kGlslVersion);
+}
+
+Panel::~Panel() {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+}
+
+bool Panel::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
+bool Panel::wantsText() const { return ImGui::GetIO().WantTextInput; }
+
+PanelRequests Panel::draw(const PanelModel& model, Params& params) {
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    PanelRequests requests;
+    widgetRects_.str("");
+    if (visible_) drawPanel(model, params, requests);
+    if (visible_ && ++visibleFrames_ == kLayoutSettledFrames) {
+        if (const char* path = std::getenv("SANDBOX_PANEL_WIDGETS"); path && *path) std::ofstream(path) << widgetRects_.str();
+    }
+    drawErrors(model);
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    return requests;
+}
+
+void Panel::drawPanel(const PanelModel& model, Params& params, PanelRequests& requests) {
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(kX, kY), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(kWidth, io.DisplaySize.y - kY), ImGuiCond_Always);
+    ImGui::SetNextWindowBgAlpha(kBackgroundAlpha);
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                   ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
+    ImGui::Begin(("Lab " + model.lab + "###panel").c_str(), nullptr, flags);
+    ImGui::PushItemWidth(kItemWidth);
+
+    ImGui::TextWrapped("%s", model.summary.c_str());
+    for (const std::string& file : model.filesToEdit) ImGui::Text("edit: shaders/%s", file.c_str());
+
+    ImGui::Separator();
+    ImGui::BeginDisabled(!model.solutionAvailable);
+    bool reference = model.solution;
+    if (ImGui::Checkbox((std::string("reference shaders (") + kSolutionKeyName + ")").c_str(), &reference))
+        requests.toggleSolution = true;
+    ImGui::EndDisabled();
+    ImGui::PushStyleColor(ImGuiCol_Text, kNoteColour);
+    ImGui::TextWrapped("%s", !model.solutionAvailable ? "no reference solutions in a handout: ./sandbox check N "
+                                                        "compares yours with the reference images"
+                             : model.solution         ? "showing the reference solution"
+                                                      : "showing yours");
+    ImGui::PopStyleColor();
+
+    if (ImGui::CollapsingHeader("Views (1-9)", ImGuiTreeNodeFlags_DefaultOpen)) {
+        for (size_t i = 0; i < model.views.size(); ++i) {
+            const std::string& view = model.views[i];
+            const std::string name = view.substr(0, view.find(':'));
+            if (ImGui::RadioButton((std::to_string(i + 1) + " " + name).c_str(), i == model.currentView))
+                requests.view = int(i);
+            tooltip(view);
+        }
+    }
+
+    if (!params.empty() && ImGui::CollapsingHeader("Parameters (--set)", ImGuiTreeNodeFlags_DefaultOpen)) {
+        for (const std::string& name : params.names()) drawParam(name, params, requests);
+        if (ImGui::Button("defaults")) {
+            for (const std::string& name : params.names()) {
+                if (params.value(name) == params.defaultValue(name)) continue;
+                params.setValue(name, params.defaultValue(name));
+                requests.changedParams.push_back(name);
+            }
+            textBuffers_.clear();
+        }
+    }
+
+    ImGui::Separator();
+    if (ImGui::Button((std::string("reset camera (") + kCameraKeyName + ")").c_str())) requests.resetCamera = true;
+    ImGui::SameLine();
+    if (ImGui::Button("reload (R)")) requests.reload = true;
+    if (ImGui::Button("screenshot (S)")) requests.screenshot = true;
+    ImGui::Text("frame %.2f ms (median)", model.frameMs);
+    if (!model.notice.empty()) ImGui::TextWrapped("%s", model.notice.c_str());
+    if (!model.errors.empty()) ImGui::TextColored(kErrorColour, "shader error: see below; fix and save the file");
+    ImGui::PushStyleColor(ImGuiCol_Text, kNoteColour);
+    ImGui::TextWrapped("drag: orbit, scroll: zoom, %s: hide this panel, Esc: quit", kHideKeyName);
+    ImGui::PopStyleColor();
+
+    ImGui::PopItemWidth();
+    ImGui::End();
+}
+
+void Panel::drawParam(const std::string& name, Params& params, PanelRequests& requests) {
+    const Params::Value& value = params.value(name);
+    const Params::Range range = params.range(name);
+    std::ostringstream help;
+    help << params.description(name) << "\ndefault " << formatValue(params.defaultValue(name));
+    if (!std::holds_alternative<bool>(value) && !std::holds_alternative<std::string>(value) && !params.isColour(name))
+        help << ", range " << range.min << " .. " << range.max;
+    Params::Value edited = value;
+    bool changed = false;
+    if (auto f = std::get_if<float>(&edited)) {
+        changed = ImGui::SliderFloat(name.c_str(), f, range.min, range.max, "%.4g");
+    } else if (auto i = std::get_if<int>(&edited)) {
+        changed = ImGui::SliderInt(name.c_str(), i, int(range.min), int(range.max));
+    } else if (auto b = std::get_if<bool>(&edited)) {
+        changed = ImGui::Checkbox(name.c_str(), b);
+    } else if (auto v = std::get_if<glm::vec3>(&edited)) {
+        if (params.isColour(name))
+            changed = ImGui::ColorEdit3(name.c_str(), &v->x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
+        else
+            changed = ImGui::DragFloat3(name.c_str(), &v->x, (range.max - range.min) / kDragStepsPerRange, range.min,
+                                        range.max, "%.3g");
+    } else {
+        std::string& buffer = textBuffers_[name];
+        const std::string& text = std::get<std::string>(value);
+        const bool entered = ImGui::InputText(name.c_str(), &buffer, ImGuiInputTextFlags_EnterReturnsTrue);
+        if (entered) {
+            edited = buffer;
+            changed = buffer != text;
+        } else if (!ImGui::IsItemActive()) {
+            buffer = text;  // shows the value again once the field is left
+        }
+        help << "\n(Enter applies)";
+    }
+    tooltip(help.str());
+    const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+    widgetRects_ << name << ' ' << min.x << ' ' << min.y << ' ' << max.x << ' ' << max.y << '\n';
+    if (changed) {
+        params.setValue(name, edited);
+        requests.changedParams.push_back(name);
+    }
+}
+
+void Panel::drawErrors(const PanelModel& model) {
+    if (model.errors.empty()) return;
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(kMargin, io.DisplaySize.y - kMargin), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
+    // Height 0: fitted to the text every frame.
+    ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x - 2 * kMargin, 0.0f), ImGuiCond_Always);
+    ImGui::SetNextWindowBgAlpha(kBackgroundAlpha);
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoInputs |
+                                   ImGuiWindowFlags_NoFocusOnAppearing;
+    ImGui::Begin("###errors", nullptr, flags);
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(kErrorColour, "The last good picture stays until this compiles:");
+    for (const std::string& error : model.errors) ImGui::TextColored(kErrorColour, "%s", error.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::End();
+}
+
+}  // namespace sandbox

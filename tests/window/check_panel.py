@@ -1,0 +1,259 @@
+#!/usr/bin/env python3
+"""The window's panel under a virtual X server of its own (Xvfb -displayfd: no display
+number to race other tests for).
+
+Each check runs lab 01 in a GLFW window, drives it with xdotool (keys, clicks), takes the
+window's picture with ImageMagick's `import` and compares it with the headless picture:
+  panel_appears      the panel's area differs from the headless picture, the rest matches
+  hide_key           after H the window is the headless picture
+  frames_out         the --frames/--out picture (panel shown) is the headless picture
+  shader_error       a broken shader shows its error (red text, bottom) over the last picture,
+                     the terminal prints file:line; fixing the file clears it
+  slider             a click at the left end of the intensity slider darkens the picture
+  reference_switch   the starter is black; Y switches to the reference (lit), Y again back
+Usage: check_panel.py BIN_DIR SOURCE_ROOT (needs Xvfb, xdotool, ImageMagick)
+"""
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+BIN, ROOT = sys.argv[1], sys.argv[2]
+LAB = "01_diffuse"
+W, H = 480, 360
+PANEL_WIDTH = 300        # common/app/panel.h kWidth
+CHANNEL_TOLERANCE = 24   # 8-bit levels
+SAME_FRACTION = 0.005    # "the same": at most this share of pixels differ
+DIFFERENT_FRACTION = 0.05
+SETTLE_S = 1.5           # frames to render after a change (llvmpipe, a shared machine)
+START_TIMEOUT_S = 60
+
+failures = []
+
+
+def check(name, ok, detail=""):
+    print(("ok   " if ok else "FAIL ") + name + (": " + detail if detail else ""), flush=True)
+    if not ok:
+        failures.append(name)
+
+
+def rgb(path):
+    """The PNG's pixels as bytes, RGB, top row first."""
+    out = subprocess.run(["convert", path, "-depth", "8", "rgb:-"], check=True, capture_output=True).stdout
+    if len(out) != W * H * 3:
+        raise RuntimeError(f"{path}: {len(out)} bytes, expected {W}x{H} RGB")
+    return out
+
+
+def differing(a, b, x0=0, y0=0, x1=W, y1=H):
+    """The share of pixels in the box that differ by more than the tolerance."""
+    bad = 0
+    for y in range(y0, y1):
+        row = y * W * 3
+        for x in range(x0, x1):
+            i = row + 3 * x
+            if max(abs(a[i] - b[i]), abs(a[i + 1] - b[i + 1]), abs(a[i + 2] - b[i + 2])) > CHANNEL_TOLERANCE:
+                bad += 1
+    return bad / float((x1 - x0) * (y1 - y0))
+
+
+def red_pixels(a, x0=0, y0=0, x1=W, y1=H):
+    n = 0
+    for y in range(y0, y1):
+        for x in range(x0, x1):
+            i = 3 * (y * W + x)
+            n += a[i] > 200 and a[i + 1] < 140 and a[i + 2] < 140
+    return n
+
+
+def headless(out, *args):
+    subprocess.run([f"{BIN}/{LAB}", "--headless", "--gl", "egl", "--view", "shaded", "--size", f"{W}x{H}",
+                    "--out", out, *args], check=True, capture_output=True, timeout=120)
+    return rgb(out)
+
+
+class Window:
+    def __init__(self, tmp, *args, env=None):
+        self.tmp = tmp
+        self.log = open(os.path.join(tmp, "window.log"), "w+")
+        self.proc = subprocess.Popen([f"{BIN}/{LAB}", "--gl", "glfw", "--view", "shaded", "--size", f"{W}x{H}",
+                                      "--out-dir", tmp, *args], stdout=self.log, stderr=subprocess.STDOUT,
+                                     env={**os.environ, **(env or {})})
+        deadline = time.time() + START_TIMEOUT_S
+        self.id = None
+        while time.time() < deadline and self.proc.poll() is None:
+            r = subprocess.run(["xdotool", "search", "--name", "GL Shading Sandbox - " + LAB],
+                               capture_output=True, text=True)
+            if r.returncode == 0 and r.stdout.split():
+                self.id = r.stdout.split()[0]
+                break
+            time.sleep(0.2)
+        if self.id is None:
+            raise RuntimeError("the window did not open:\n" + self.output())
+        subprocess.run(["xdotool", "windowfocus", "--sync", self.id], capture_output=True)  # may race the map
+        time.sleep(SETTLE_S)
+
+    def output(self):
+        self.log.flush()
+        self.log.seek(0)
+        return self.log.read()
+
+    def key(self, name):
+        subprocess.run(["xdotool", "windowfocus", "--sync", self.id], capture_output=True)  # may race the map
+        subprocess.run(["xdotool", "key", name], check=True)
+        time.sleep(SETTLE_S)
+
+    def click(self, x, y):
+        subprocess.run(["xdotool", "mousemove", "--window", self.id, str(x), str(y)], check=True)
+        time.sleep(0.3)
+        subprocess.run(["xdotool", "click", "1"], check=True)
+        time.sleep(SETTLE_S)
+
+    def picture(self, name):
+        path = os.path.join(self.tmp, name + ".png")
+        subprocess.run(["import", "-window", self.id, path], check=True)
+        return rgb(path)
+
+    def close(self):
+        if self.proc.poll() is None:
+            self.proc.terminate()
+            try:
+                self.proc.wait(10)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
+        self.log.close()
+
+
+def lit_shaders(tmp):
+    """A --shaders folder with the reference diffuse.glsl as the student's file."""
+    folder = os.path.join(tmp, "shaders")
+    os.makedirs(os.path.join(folder, LAB))
+    student = os.path.join(folder, LAB, "diffuse.glsl")
+    shutil.copy(os.path.join(ROOT, "shaders/solutions", LAB, "diffuse.glsl"), student)
+    return folder, student
+
+
+def rewrite(path, text):
+    with open(path, "w") as f:
+        f.write(text)
+    later = time.time() + 2  # a new modification time even on a coarse clock
+    os.utime(path, (later, later))
+
+
+def start_xvfb():
+    """Starts Xvfb on a free display; returns the process after setting DISPLAY."""
+    read, write = os.pipe()
+    server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "1024x768x24", "-nolisten", "tcp"],
+                              pass_fds=[write], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.close(write)
+    with os.fdopen(read) as f:
+        number = f.readline().strip()
+    if not number:
+        raise RuntimeError("Xvfb did not start")
+    os.environ["DISPLAY"] = ":" + number
+    return server
+
+
+def main():
+    xvfb = start_xvfb()
+    try:
+        return run_checks()
+    finally:
+        xvfb.terminate()
+        xvfb.wait()
+
+
+def run_checks():
+    tmp = tempfile.mkdtemp(prefix="panel-test-")
+    try:
+        folder, student = lit_shaders(tmp)
+        lit = headless(os.path.join(tmp, "headless_lit.png"), "--shaders", folder)
+        black = headless(os.path.join(tmp, "headless_starter.png"))
+        reference = headless(os.path.join(tmp, "headless_reference.png"), "--solution")
+        check("the starter and the reference differ (the test can see a switch)", differing(black, reference) > 0.05)
+
+        widgets = os.path.join(tmp, "widgets.txt")
+        win = Window(tmp, "--shaders", folder, env={"SANDBOX_PANEL_WIDGETS": widgets})
+        try:
+            shot = win.picture("panel")
+            inside = differing(shot, lit, 0, 0, PANEL_WIDTH, H)
+            outside = differing(shot, lit, PANEL_WIDTH + 2, 0, W, H)
+            check("panel_appears", inside > DIFFERENT_FRACTION and outside < SAME_FRACTION,
+                  f"{inside:.1%} of the panel's area and {outside:.1%} of the rest differ from headless")
+
+            rects = {}
+            with open(widgets) as f:
+                for line in f:
+                    name, *box = line.split()
+                    rects[name] = [float(v) for v in box]
+            x0, y0, x1, y1 = rects["I"]  # the light intensity (scene/shading_params.h)
+            win.click(int(x0) + 2, int((y0 + y1) / 2))
+            dark = win.picture("slider")
+            changed = differing(dark, lit, PANEL_WIDTH + 2, 0, W, H)
+            check("slider", changed > DIFFERENT_FRACTION, f"{changed:.1%} of the picture changed after the click")
+            win.key("c")  # reset camera: the camera had not moved, the parameters stay
+            defaults_changed = differing(win.picture("after_camera_reset"), dark, PANEL_WIDTH + 2, 0, W, H)
+            check("camera reset keeps the parameters", defaults_changed < SAME_FRACTION,
+                  f"{defaults_changed:.1%} differ")
+        finally:
+            win.close()
+
+        win = Window(tmp, "--shaders", folder)
+        try:
+            win.key("h")
+            hidden = differing(win.picture("hidden"), lit)
+            check("hide_key", hidden < SAME_FRACTION, f"{hidden:.1%} differ from headless")
+
+            good = open(student).read()
+            rewrite(student, good + "\nthis is not GLSL\n")
+            time.sleep(SETTLE_S)
+            broken = win.picture("broken")
+            reds = red_pixels(broken, 0, H // 2, W, H)
+            top = differing(broken, lit, 0, 0, W, H // 3)
+            printed = "diffuse.glsl:" in win.output()
+            check("shader_error shown", reds > 200 and printed,
+                  f"{reds} red pixels in the lower half; terminal names diffuse.glsl:line: {printed}")
+            check("shader_error keeps the last picture", top < SAME_FRACTION, f"{top:.1%} of the top third differ")
+
+            rewrite(student, good)
+            time.sleep(SETTLE_S)
+            fixed = win.picture("fixed")
+            gone = differing(fixed, lit)
+            check("shader_error clears when fixed", gone < SAME_FRACTION and red_pixels(fixed) < 20,
+                  f"{gone:.1%} differ from headless")
+        finally:
+            win.close()
+
+        out = os.path.join(tmp, "frames.png")
+        r = subprocess.run([f"{BIN}/{LAB}", "--gl", "glfw", "--view", "shaded", "--size", f"{W}x{H}", "--shaders",
+                            folder, "--frames", "5", "--out", out], capture_output=True, text=True, timeout=120)
+        framed = differing(rgb(out), lit) if r.returncode == 0 else 1.0
+        check("frames_out has no panel", framed < SAME_FRACTION, f"{framed:.1%} differ; exit {r.returncode} {r.stderr}")
+
+        win = Window(tmp, "--no-panel")
+        try:
+            starter = differing(win.picture("starter"), black)
+            win.key("y")
+            solved = differing(win.picture("reference"), reference)
+            win.key("y")
+            back = differing(win.picture("starter_again"), black)
+            check("reference_switch", starter < SAME_FRACTION and solved < SAME_FRACTION and back < SAME_FRACTION,
+                  f"starter {starter:.1%}, reference {solved:.1%}, back {back:.1%} differ from headless")
+        finally:
+            win.close()
+    finally:
+        if failures:
+            print("pictures kept in " + tmp)
+        else:
+            shutil.rmtree(tmp, ignore_errors=True)
+    if failures:
+        print("failed: " + ", ".join(failures))
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
