@@ -266,7 +266,7 @@ void App::runWindow(Lab& lab, const std::vector<View>& views) {
     };
 
     std::deque<double> frameMs;  // loop periods, for the panel
-    std::vector<double> timedMs;  // SANDBOX_TIMINGS=1: render + panel, finished
+    std::vector<double> timedMs, panelMs;  // SANDBOX_TIMINGS=1: render + panel, the panel, finished
     const bool timings = timingsWanted();
     std::cout << "view " << views[current].name << ": " << views[current].description << "\n";
     auto lastStart = Clock::now();
@@ -291,6 +291,8 @@ void App::runWindow(Lab& lab, const std::vector<View>& views) {
             screenshot = false;
         }
         if (panel) {
+            if (timings) glFinish();
+            const auto startPanel = Clock::now();
             Framebuffer::bindDefault(width_, height_);
             model.currentView = current;
             model.solution = options_.solution;
@@ -303,6 +305,10 @@ void App::runWindow(Lab& lab, const std::vector<View>& views) {
             toggleSolution |= asked.toggleSolution;
             screenshot |= asked.screenshot;
             if (asked.reload) reloadPrograms(true);
+            if (timings) {
+                glFinish();
+                panelMs.push_back(msSince(startPanel));
+            }
         }
         if (timings) {
             glFinish();
@@ -311,7 +317,7 @@ void App::runWindow(Lab& lab, const std::vector<View>& views) {
         context_.swapBuffers();
         if (lastFrame) break;
     }
-    if (timings) std::cerr << "timing frame_ms " << median(timedMs) << "\n";
+    if (timings) std::cerr << "timing frame_ms " << median(timedMs) << "\ntiming panel_ms " << median(panelMs) << "\n";
 }
 
 std::vector<Image> renderLabViews(Lab& lab, Context& context, const std::vector<std::string>& views,

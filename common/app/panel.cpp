@@ -146,7 +146,11 @@ void Panel::drawPanel(const PanelModel& model, Params& params, PanelRequests& re
     if (ImGui::Button("screenshot (S)")) requests.screenshot = true;
     ImGui::Text("frame %.2f ms (median)", model.frameMs);
     if (!model.notice.empty()) ImGui::TextWrapped("%s", model.notice.c_str());
-    if (!model.errors.empty()) ImGui::TextColored(kErrorColour, "shader error: see below; fix and save the file");
+    if (!model.errors.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
+        ImGui::TextWrapped("shader error (below): fix and save the file");
+        ImGui::PopStyleColor();
+    }
     ImGui::PushStyleColor(ImGuiCol_Text, kNoteColour);
     ImGui::TextWrapped("drag: orbit, scroll: zoom, %s: hide this panel, Esc: quit", kHideKeyName);
     ImGui::PopStyleColor();
