@@ -102,7 +102,7 @@ void Panel::drawPanel(const PanelModel& model, Params& params, PanelRequests& re
     ImGui::PushItemWidth(kItemWidth);
 
     ImGui::TextWrapped("%s", model.summary.c_str());
-    for (const std::string& file : model.filesToEdit) ImGui::Text("edit: shaders/%s", file.c_str());
+    for (const std::string& file : model.filesToEdit) ImGui::TextWrapped("edit: %s", file.c_str());
 
     ImGui::Separator();
     ImGui::BeginDisabled(!model.solutionAvailable);

@@ -19,7 +19,7 @@ class Context;
 // What the panel shows.
 struct PanelModel {
     std::string lab, summary;             // "01_diffuse", the lab's one line
-    std::vector<std::string> filesToEdit;  // root-relative, e.g. "01_diffuse/diffuse.glsl"
+    std::vector<std::string> filesToEdit;  // root-relative, e.g. "shaders/01_diffuse/diffuse.glsl"
     std::vector<std::string> views;        // "name: description"
     size_t currentView = 0;
     bool solution = false;                 // the reference shaders are in use
