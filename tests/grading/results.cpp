@@ -225,7 +225,7 @@ std::string gradescopeJson(const std::vector<LabResult>& labs, const RunSummary&
                           {"execution_time", std::round(run.seconds * 100) / 100},
                           {"output", runOutput(labs, run)},
                           {"visibility", "visible"},
-                          {"stdout_visibility", "visible"},
+                          {"stdout_visibility", "hidden"},  // the table names hidden tests and their messages
                           {"extra_data",
                            {{"containment", run.containment},
                             {"containment_text", run.containmentText},

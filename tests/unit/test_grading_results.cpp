@@ -75,6 +75,7 @@ TEST(GradingResults, GradescopeJsonHasScoresMessagesAndImages) {
     EXPECT_EQ(json["tests"][1]["status"], "failed");
     EXPECT_EQ(json["tests"][1]["output"], sampleLabs()[0].tests[1].message);
     EXPECT_EQ(json["tests"][1]["visibility"], "after_published") << "a test not in public/ is hidden";
+    EXPECT_EQ(json["stdout_visibility"], "hidden") << "the grader's table names hidden tests and their messages";
     EXPECT_EQ(json["tests"][1]["extra_data"]["images"][0]["difference"], "images/a.diff.png");
     EXPECT_NE(json["output"].get<std::string>().find("shaders/02_specular/specular.glsl"), std::string::npos)
         << "the top-level output lists the missing files";
