@@ -53,7 +53,8 @@ def excluded(path):
 
 
 def tracked_files(root):
-    if os.path.isdir(os.path.join(root, ".git")) and shutil.which("git"):
+    # .git is a folder in a clone, a file in a worktree (git worktree add).
+    if os.path.exists(os.path.join(root, ".git")) and shutil.which("git"):
         done = subprocess.run(["git", "-C", root, "ls-files", "-z"], capture_output=True, check=False)
         if done.returncode == 0:
             return [f for f in done.stdout.decode().split("\0") if f]
@@ -61,7 +62,7 @@ def tracked_files(root):
     for folder, dirs, names in os.walk(root):
         rel = os.path.relpath(folder, root)
         dirs[:] = [d for d in dirs if not (rel == "." and (d in (".git", "out") or d.startswith("build")))]
-        files += [os.path.normpath(os.path.join(rel, n)) for n in names]
+        files += [os.path.normpath(os.path.join(rel, n)) for n in names if n != ".git"]
     return files
 
 
