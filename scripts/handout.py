@@ -26,12 +26,13 @@ EXCLUDED = [
     (r"tests/graded/[^/]*oracle[^/]*\.h$", "C++ oracles: the student's formulas in another language"),
     (r"tests/mistakes/", "typical mistakes: patches against the reference solutions"),
     (r"tests/tamper/", "attacks on the grader, which name the solutions' paths"),
-    (r"tests/(unit|gl|cli|data|support|handout)/", "the framework's own tests"),
+    (r"tests/(unit|gl|cli|data|support|handout|platforms)/", "the framework's own tests"),
     (r"tests/grading/(check_grader|check_mistakes|mistakes)\.py$", "the instructor's checks of the grader"),
     (r"tests/grading/[^/]+\.schema\.json$", "the instructor's checks of the grader"),
     (r"bench/", "the framework's benchmark"),
     (r"\.ci/", "the project's CI"),
     (r"scripts/handout", "this script and the handout's README (which is put in place)"),
+    (r"scripts/(autograder\.py|platforms/)", "the instructor's packages for course platforms"),
     (r"README\.md$", "the instructor's README (the student's replaces it)"),
 ]
 STUDENT_README = "scripts/handout-README.md"
