@@ -130,6 +130,15 @@ foreach(backend IN LISTS SANDBOX_HEADLESS_BACKENDS)
   set_tests_properties(grading.${backend} PROPERTIES ENVIRONMENT "SANDBOX_GL=${backend}" TIMEOUT 1800)
 endforeach()
 
+# The course platforms' packages (./sandbox autograder, scripts/autograder.py), each run as
+# its platform runs it in a temporary layout: Gradescope's zip (setup.sh builds the grader from
+# the zip's sources: minutes), PrairieLearn's entrypoint, Classroom's handout and workflow (its
+# steps build the handout's grader: minutes). Debian's python3-jsonschema and python3-yaml.
+add_test(NAME platforms
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/platforms/check_platforms.py"
+                 --root "${CMAKE_SOURCE_DIR}" --build "${CMAKE_BINARY_DIR}")
+set_tests_properties(platforms PROPERTIES TIMEOUT 3000)
+
 # The mistakes themselves, without GL or the grader: every tests/mistakes/ .patch applies to the
 # reference solutions and changes a student file, a corrupted one is refused, and
 # ./sandbox mistake writes one out as a submission.
