@@ -27,13 +27,14 @@ EXCLUDED = [
     (r"tests/graded/[^/]*oracle[^/]*\.h$", "C++ oracles: the student's formulas in another language"),
     (r"tests/mistakes/", "typical mistakes: patches against the reference solutions"),
     (r"tests/tamper/", "attacks on the grader, which name the solutions' paths"),
-    (r"tests/(unit|gl|cli|data|support|handout|class|resetup|window|student)/", "the framework's own tests"),
+    (r"tests/(unit|gl|cli|data|support|handout|class|resetup|window|student|platforms)/", "the framework's own tests"),
     (r"tests/grading/(check_grader|check_mistakes|check_submission_files|mistakes)\.py$", "the instructor's checks of the grader"),
     (r"tests/grading/[^/]+\.schema\.json$", "the instructor's checks of the grader"),
     (r"bench/", "the framework's benchmark"),
     (r"scripts/(grade_class|class_roster|class_report|submission_files)\.py$", "grading a whole class: the instructor's"),
     (r"\.ci/", "the project's CI"),
     (r"scripts/handout", "this script and the handout's README (which is put in place)"),
+    (r"scripts/(autograder\.py|platforms/)", "the instructor's packages for course platforms"),
     (r"README\.md$", "the instructor's README (the student's replaces it)"),
 ]
 STUDENT_README = "scripts/handout-README.md"
@@ -57,7 +58,8 @@ def excluded(path):
 
 
 def tracked_files(root):
-    if os.path.isdir(os.path.join(root, ".git")) and shutil.which("git"):
+    # .git is a folder in a clone, a file in a worktree (git worktree add).
+    if os.path.exists(os.path.join(root, ".git")) and shutil.which("git"):
         done = subprocess.run(["git", "-C", root, "ls-files", "-z"], capture_output=True, check=False)
         if done.returncode == 0:
             return [f for f in done.stdout.decode().split("\0") if f]
@@ -65,7 +67,7 @@ def tracked_files(root):
     for folder, dirs, names in os.walk(root):
         rel = os.path.relpath(folder, root)
         dirs[:] = [d for d in dirs if not (rel == "." and (d in (".git", "out") or d.startswith("build")))]
-        files += [os.path.normpath(os.path.join(rel, n)) for n in names]
+        files += [os.path.normpath(os.path.join(rel, n)) for n in names if n != ".git"]
     return files
 
 
