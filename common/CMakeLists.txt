@@ -13,4 +13,4 @@ target_link_libraries(sandbox_common
   PRIVATE glfw PkgConfig::EGL PkgConfig::STB tinyobjloader::tinyobjloader PkgConfig::OPENEXR ${CMAKE_DL_LIBS})
 # The window's panel: Debian's Dear ImGui (libimgui-dev), with its GLFW and OpenGL 3 back-ends.
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
-target_link_libraries(sandbox_common PRIVATE PkgConfig::IMGUI)
+target_link_libraries(sandbox_common PRIVATE PkgConfig::IMGUI nlohmann_json::nlohmann_json)

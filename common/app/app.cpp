@@ -3,6 +3,7 @@
 #include <GLFW/glfw3.h>  // key codes only
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -11,6 +12,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "app/check_runner.h"
 #include "app/panel.h"
 #include "core/error.h"
 #include "core/paths.h"
@@ -170,6 +172,7 @@ namespace {
 constexpr int kHideKey = GLFW_KEY_H, kSolutionKey = GLFW_KEY_Y, kCameraKey = GLFW_KEY_C;
 constexpr size_t kFrameTimeWindow = 60;  // the panel's frame time: the median of this many
 constexpr const char* kCppStudentFileList = "labs/student-files.txt";  // a handout's (scripts/handout.py)
+constexpr const char* kGraderProgram = "grader";  // built beside the labs (./sandbox check builds it)
 
 // The files a student edits in `lab`, root-relative, for the panel: the shaders, and the C++
 // of labs/solutions/ (a handout lists those in labs/student-files.txt).
@@ -279,6 +282,17 @@ void App::runWindow(Lab& lab, const std::vector<View>& views) {
         paramsChanged = toggleSolution = resetCamera = false;
     };
 
+    // The lab's public check, run again when a student file is saved: of the working tree's
+    // files only (with --shaders the student's files are elsewhere), for labs with checks.
+    std::unique_ptr<CheckRunner> checker;
+    const bool checked = std::isdigit(static_cast<unsigned char>(lab.name()[0])) && lab.name().rfind("00_", 0) != 0;
+    if (checked && options_.shadersDir.empty())
+        checker = std::make_unique<CheckRunner>(
+            lab.name(), model.filesToEdit,
+            (std::filesystem::canonical("/proc/self/exe").parent_path() / kGraderProgram).string());
+    else if (checked)
+        model.check = "check: ./sandbox check " + lab.name().substr(0, 2) + " (not of the files of --shaders)";
+
     std::deque<double> frameMs;  // loop periods, for the panel
     std::vector<double> timedMs, panelMs;  // SANDBOX_TIMINGS=1: render + panel, the panel, finished
     const bool timings = timingsWanted();
@@ -292,6 +306,11 @@ void App::runWindow(Lab& lab, const std::vector<View>& views) {
         context_.pollEvents();
         reloadPrograms(false);
         applyChanges();
+        if (checker) {
+            checker->update();
+            model.check = checker->status();
+            if (const std::string line = checker->takeFinished(); !line.empty()) std::cout << line << std::endl;
+        }
         const auto startRender = Clock::now();
         renderFrame(lab, views[current]);
         // --frames N closes the window after N frames and saves the last one, as headless does.

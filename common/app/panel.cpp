@@ -12,11 +12,14 @@
 #include <stdexcept>
 
 #include "context/context.h"
+#include "core/paths.h"
 
 namespace sandbox {
 namespace {
 
 constexpr const char* kGlslVersion = "#version 330 core";
+constexpr const char* kCjkFont = "/usr/share/fonts/truetype/wqy/wqy-microhei.ttc";
+constexpr float kCjkFontPixels = 13.0f;  // ImGui's default font's size
 constexpr float kBackgroundAlpha = 0.85f;
 constexpr float kItemWidth = 170.0f;
 constexpr float kMargin = 8.0f;
@@ -61,6 +64,14 @@ Panel::Panel(Context& context, bool visible) : visible_(visible) {
     io.IniFilename = nullptr;  // the panel's place is fixed; no imgui.ini in the working folder
     io.LogFilename = nullptr;
     ImGui::StyleColorsDark();
+    // The lecture's terms are Chinese: a CJK font (Debian's fonts-wqy-microhei) is merged into
+    // the default one, for the common simplified characters; without it they show as '?'.
+    if (fileExists(kCjkFont)) {
+        io.Fonts->AddFontDefault();
+        ImFontConfig merge;
+        merge.MergeMode = true;
+        io.Fonts->AddFontFromFileTTF(kCjkFont, kCjkFontPixels, &merge, io.Fonts->GetGlyphRangesChineseSimplifiedCommon());
+    }
     // After the context's callbacks: ImGui's call them first, then see the event itself.
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     ImGui_ImplOpenGL3_Init(kGlslVersion);
@@ -103,6 +114,7 @@ void Panel::drawPanel(const PanelModel& model, Params& params, PanelRequests& re
 
     ImGui::TextWrapped("%s", model.summary.c_str());
     for (const std::string& file : model.filesToEdit) ImGui::TextWrapped("edit: %s", file.c_str());
+    if (!model.check.empty()) ImGui::TextWrapped("%s", model.check.c_str());
 
     ImGui::Separator();
     ImGui::BeginDisabled(!model.solutionAvailable);

@@ -27,6 +27,7 @@ struct PanelModel {
     double frameMs = 0.0;                  // median of the last frames
     std::vector<std::string> errors;       // shader errors now, "file:line: message" lines
     std::string notice;                    // the last screenshot's path, a rejected value...
+    std::string check;                     // the lab's public check: its result, or why none
 };
 
 // What the user asked for in this frame.

@@ -14,6 +14,7 @@ window's picture with ImageMagick's `import` and compares it with the headless p
 Usage: check_panel.py BIN_DIR SOURCE_ROOT (needs Xvfb, xdotool, ImageMagick)
 """
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -27,6 +28,7 @@ PANEL_WIDTH = 300        # common/app/panel.h kWidth
 CHANNEL_TOLERANCE = 24   # 8-bit levels
 SAME_FRACTION = 0.005    # "the same": at most this share of pixels differ
 DIFFERENT_FRACTION = 0.05
+CHECK_TIMEOUT_S = 120  # the lab's public check, run by the window in the background
 SETTLE_S = 1.5           # frames to render after a change (llvmpipe, a shared machine)
 START_TIMEOUT_S = 60
 
@@ -242,6 +244,14 @@ def run_checks():
             back = differing(win.picture("starter_again"), black)
             check("reference_switch", starter < SAME_FRACTION and solved < SAME_FRACTION and back < SAME_FRACTION,
                   f"starter {starter:.1%}, reference {solved:.1%}, back {back:.1%} differ from headless")
+            # The working tree's starter: the window ran the lab's public check, which fails it.
+            deadline = time.time() + CHECK_TIMEOUT_S
+            while time.time() < deadline and "01_diffuse check:" not in win.output():
+                time.sleep(0.5)
+            line = next((l for l in win.output().splitlines() if l.startswith("01_diffuse check:")), "")
+            points = re.search(r"check: (\d+)/(\d+), first failing: \w+", line)
+            check("public check in the window", points is not None and int(points.group(1)) < int(points.group(2)),
+                  f"the terminal says: {line or win.output()[-500:]}")
         finally:
             win.close()
     finally:
