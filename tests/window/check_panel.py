@@ -29,6 +29,8 @@ CHANNEL_TOLERANCE = 24   # 8-bit levels
 SAME_FRACTION = 0.005    # "the same": at most this share of pixels differ
 DIFFERENT_FRACTION = 0.05
 CHECK_TIMEOUT_S = 120  # the lab's public check, run by the window in the background
+XVFB_ATTEMPTS = 3
+XVFB_READY_S = 10
 SETTLE_S = 1.5           # frames to render after a change (llvmpipe, a shared machine)
 START_TIMEOUT_S = 60
 
@@ -146,7 +148,22 @@ def rewrite(path, text):
 
 
 def start_xvfb():
-    """Starts Xvfb on a free display; returns the process after setting DISPLAY."""
+    """Starts Xvfb on a free display and waits until it answers; returns the process after
+    setting DISPLAY. A server that does not answer (it lost its display number to another
+    starting at the same moment) is replaced, XVFB_ATTEMPTS times in all."""
+    for _ in range(XVFB_ATTEMPTS):
+        server = launch_xvfb()
+        deadline = time.time() + XVFB_READY_S
+        while time.time() < deadline and server.poll() is None:
+            if subprocess.run(["xdotool", "getdisplaygeometry"], capture_output=True).returncode == 0:
+                return server
+            time.sleep(0.2)
+        server.terminate()
+        server.wait()
+    raise RuntimeError("Xvfb started but did not answer on DISPLAY=" + os.environ.get("DISPLAY", ""))
+
+
+def launch_xvfb():
     read, write = os.pipe()
     server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "1024x768x24", "-nolisten", "tcp"],
                               pass_fds=[write], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -237,14 +254,8 @@ def run_checks():
 
         win = Window(tmp, "--no-panel")
         try:
-            starter = differing(win.picture("starter"), black)
-            win.key("y")
-            solved = differing(win.picture("reference"), reference)
-            win.key("y")
-            back = differing(win.picture("starter_again"), black)
-            check("reference_switch", starter < SAME_FRACTION and solved < SAME_FRACTION and back < SAME_FRACTION,
-                  f"starter {starter:.1%}, reference {solved:.1%}, back {back:.1%} differ from headless")
-            # The working tree's starter: the window ran the lab's public check, which fails it.
+            # The working tree's starter: the window runs the lab's public check, which fails
+            # it. Waited for first: the check's grader takes the CPU the switches need.
             deadline = time.time() + CHECK_TIMEOUT_S
             while time.time() < deadline and "01_diffuse check:" not in win.output():
                 time.sleep(0.5)
@@ -252,6 +263,13 @@ def run_checks():
             points = re.search(r"check: (\d+)/(\d+), first failing: \w+", line)
             check("public check in the window", points is not None and int(points.group(1)) < int(points.group(2)),
                   f"the terminal says: {line or win.output()[-500:]}")
+            starter = differing(win.picture("starter"), black)
+            win.key("y")
+            solved = differing(win.picture("reference"), reference)
+            win.key("y")
+            back = differing(win.picture("starter_again"), black)
+            check("reference_switch", starter < SAME_FRACTION and solved < SAME_FRACTION and back < SAME_FRACTION,
+                  f"starter {starter:.1%}, reference {solved:.1%}, back {back:.1%} differ from headless")
         finally:
             win.close()
     finally:
