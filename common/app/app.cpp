@@ -9,7 +9,6 @@
 #include <cstdlib>
 #include <deque>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "app/check_runner.h"
@@ -171,27 +170,7 @@ namespace {
 
 constexpr int kHideKey = GLFW_KEY_H, kSolutionKey = GLFW_KEY_Y, kCameraKey = GLFW_KEY_C;
 constexpr size_t kFrameTimeWindow = 60;  // the panel's frame time: the median of this many
-constexpr const char* kCppStudentFileList = "labs/student-files.txt";  // a handout's (scripts/handout.py)
 constexpr const char* kGraderProgram = "grader";  // built beside the labs (./sandbox check builds it)
-
-// The files a student edits in `lab`, root-relative, for the panel: the shaders, and the C++
-// of labs/solutions/ (a handout lists those in labs/student-files.txt).
-std::vector<std::string> labStudentFiles(const std::string& lab) {
-    std::vector<std::string> files;
-    for (const std::string& f : studentFiles())
-        if (f.rfind(lab + "/", 0) == 0) files.push_back("shaders/" + f);
-    const std::string cppSolutions = sourceRoot() + "/labs/solutions/" + lab;
-    if (isDirectory(cppSolutions)) {
-        for (const auto& entry : std::filesystem::directory_iterator(cppSolutions))
-            files.push_back("labs/" + lab + "/" + entry.path().filename().string());
-    } else {
-        std::ifstream list(sourceRoot() + "/" + kCppStudentFileList);
-        for (std::string line; std::getline(list, line);)
-            if (line.rfind(lab + "/", 0) == 0) files.push_back("labs/" + line);
-    }
-    std::sort(files.begin(), files.end());
-    return files;
-}
 
 }  // namespace
 
@@ -235,7 +214,7 @@ void App::runWindow(Lab& lab, const std::vector<View>& views) {
     PanelModel model;
     model.lab = lab.name();
     model.summary = lab.summary();
-    model.filesToEdit = labStudentFiles(lab.name());
+    model.filesToEdit = studentFilesOfLab(lab.name());
     model.solutionAvailable = isDirectory(sourceRoot() + "/shaders/solutions");
     for (const View& v : views) model.views.push_back(v.name + ": " + v.description);
 

@@ -11,6 +11,7 @@
 namespace sandbox {
 namespace {
 constexpr const char* kStudentFileList = "shaders/student-files.txt";
+constexpr const char* kCppStudentFileList = "labs/student-files.txt";
 std::string& shaderRootOverride() {
     static std::string dir;
     return dir;
@@ -83,6 +84,23 @@ std::vector<std::string> studentFiles() {
         std::ifstream list(sourceRoot() + "/" + kStudentFileList);
         for (std::string name; std::getline(list, name);)
             if (!name.empty()) files.push_back(name);
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+std::vector<std::string> studentFilesOfLab(const std::string& lab) {
+    std::vector<std::string> files;
+    for (const std::string& f : studentFiles())
+        if (f.rfind(lab + "/", 0) == 0) files.push_back("shaders/" + f);
+    const std::string cppSolutions = sourceRoot() + "/labs/solutions/" + lab;
+    if (isDirectory(cppSolutions)) {
+        for (const auto& entry : std::filesystem::directory_iterator(cppSolutions))
+            if (entry.is_regular_file()) files.push_back("labs/" + lab + "/" + entry.path().filename().string());
+    } else {
+        std::ifstream list(sourceRoot() + "/" + kCppStudentFileList);
+        for (std::string line; std::getline(list, line);)
+            if (line.rfind(lab + "/", 0) == 0) files.push_back("labs/" + line);
     }
     std::sort(files.begin(), files.end());
     return files;

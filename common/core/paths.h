@@ -33,6 +33,10 @@ const std::vector<std::string>& includeRoots();
 // The root-relative names of the student files: exactly the files in shaders/solutions/ (in a
 // handout, which has none, the list shaders/student-files.txt that ./sandbox handout wrote).
 std::vector<std::string> studentFiles();
+// Every file a student edits in `lab` ("01_diffuse"), repository-relative and sorted: its
+// shaders ("shaders/01_diffuse/diffuse.glsl") and its C++, the files of labs/solutions/<lab>/
+// (in a handout, the list labs/student-files.txt that ./sandbox handout wrote).
+std::vector<std::string> studentFilesOfLab(const std::string& lab);
 // The first existing <dir>/<relative> along shaderSearchPath(); if none exists,
 // <shaderRoot()>/<relative>, so that the error names the expected place.
 std::string resolveShaderPath(const std::string& relative);

@@ -196,38 +196,24 @@ std::vector<GradedTestInfo> testsToRun(int lab, const Arguments& a) {
     return tests;
 }
 
-// The student files of `lab`, root-relative: the GLSL of shaders/solutions/ and the C++ of
-// labs/solutions/ ("shaders/01_diffuse/diffuse.glsl").
-std::vector<std::string> studentFilesOfLab(int lab) {
-    std::vector<std::string> files;
-    for (const std::string& f : sandbox::studentFiles())
-        if (labOfStudentFile(f) == lab) files.push_back("shaders/" + f);
-    const fs::path cpp = sandbox::sourceRoot() + "/labs/solutions";
-    std::error_code ec;
-    for (const auto& e : fs::recursive_directory_iterator(cpp, ec)) {
-        const std::string relative = e.path().lexically_relative(cpp).generic_string();
-        if (e.is_regular_file() && labOfStudentFile(relative) == lab) files.push_back("labs/" + relative);
-    }
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
-std::vector<std::string> missingFiles(const std::string& submission, int lab) {
+// Those of `files` (root-relative) that the folder `submission` lacks.
+std::vector<std::string> missingFiles(const std::string& submission, const std::vector<std::string>& files) {
     std::vector<std::string> missing;
-    for (const std::string& f : studentFilesOfLab(lab)) {
+    for (const std::string& f : files) {
         std::error_code ec;
         if (!fs::is_regular_file(fs::path(submission) / f, ec)) missing.push_back(f);
     }
     return missing;
 }
 
-LabResult gradeLab(int lab, const Arguments& a, const std::string& self) {
+// `nothingSubmitted`: the submission has none of the lab's student files, so the lab is not
+// run and every test says what to upload.
+LabResult gradeLab(int lab, const Arguments& a, const std::string& self, bool nothingSubmitted) {
     LabResult result{lab, labName(lab), {}};
     std::vector<GradedTestInfo> remaining = testsToRun(lab, a);
-    // A lab of which nothing was submitted is not run: every test says what to upload.
-    if (!a.submission.empty() && missingFiles(a.submission, lab).size() == studentFilesOfLab(lab).size()) {
+    if (nothingSubmitted) {
         std::string files;
-        for (const std::string& f : studentFilesOfLab(lab)) files += "\n  " + f;
+        for (const std::string& f : sandbox::studentFilesOfLab(result.labName)) files += "\n  " + f;
         for (const auto& t : remaining)
             result.tests.push_back(TestResult{t, false, "not graded: the submission has no file of " + result.labName + "; submit" + files, {}});
         return result;
@@ -322,11 +308,12 @@ int runParent(const Arguments& a, const std::string& self) {
         // Several labs take a while: say which one is being graded (stderr: the table is stdout).
         if (a.labs.size() > 1)
             std::cerr << "grading " << labName(lab) << " (" << labs.size() + 1 << "/" << a.labs.size() << ")\n";
-        labs.push_back(gradeLab(lab, a, self));
-        if (a.submission.empty()) continue;
-        const std::vector<std::string> missing = missingFiles(a.submission, lab);
+        const std::vector<std::string> files = sandbox::studentFilesOfLab(labName(lab));
+        const std::vector<std::string> missing = a.submission.empty() ? std::vector<std::string>() : missingFiles(a.submission, files);
+        const bool nothingOfLab = !a.submission.empty() && missing.size() == files.size();
+        labs.push_back(gradeLab(lab, a, self, nothingOfLab));
         run.missing.insert(run.missing.end(), missing.begin(), missing.end());
-        run.nothingSubmitted = run.nothingSubmitted && missing.size() == studentFilesOfLab(lab).size();
+        run.nothingSubmitted = run.nothingSubmitted && nothingOfLab;
     }
     run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     run.containment = containmentName(level);

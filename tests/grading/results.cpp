@@ -84,6 +84,18 @@ std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); 
 
 std::string testTitle(const LabResult& lab, const TestResult& t) { return lab.labName + ": " + t.test.name; }
 
+int totalScore(const std::vector<LabResult>& labs) {
+    int s = 0;
+    for (const LabResult& lab : labs) s += lab.score();
+    return s;
+}
+
+int totalMaxScore(const std::vector<LabResult>& labs) {
+    int s = 0;
+    for (const LabResult& lab : labs) s += lab.maxScore();
+    return s;
+}
+
 }  // namespace
 
 int LabResult::score() const {
@@ -162,12 +174,8 @@ void printTable(std::ostream& out, const std::vector<LabResult>& labs, bool brie
 }
 
 std::string runOutput(const std::vector<LabResult>& labs, const RunSummary& run) {
-    int total = 0, totalMax = 0;
-    for (const LabResult& lab : labs) {
-        total += lab.score();
-        totalMax += lab.maxScore();
-    }
-    std::string text = "GL Shading Sandbox: " + std::to_string(total) + "/" + std::to_string(totalMax) + " points";
+    std::string text = "GL Shading Sandbox: " + std::to_string(totalScore(labs)) + "/" +
+                       std::to_string(totalMaxScore(labs)) + " points";
     if (run.nothingSubmitted) text += "\nNone of the files to submit was found.";
     if (!run.missing.empty()) {
         text += "\nMissing from the submission (its tests score 0):";
@@ -186,18 +194,6 @@ json imagesJson(const TestResult& t) {
         images.push_back({{"label", i.label}, {"expected", i.expected}, {"yours", i.yours}, {"difference", i.diff},
                           {"differing", i.differing}});
     return images;
-}
-
-int totalScore(const std::vector<LabResult>& labs) {
-    int s = 0;
-    for (const LabResult& lab : labs) s += lab.score();
-    return s;
-}
-
-int totalMaxScore(const std::vector<LabResult>& labs) {
-    int s = 0;
-    for (const LabResult& lab : labs) s += lab.maxScore();
-    return s;
 }
 
 std::string readBytes(const std::string& path) {
