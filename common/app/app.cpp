@@ -265,7 +265,9 @@ void App::runWindow(Lab& lab, const std::vector<View>& views) {
     // files only (with --shaders the student's files are elsewhere), for labs with checks.
     std::unique_ptr<CheckRunner> checker;
     const bool checked = std::isdigit(static_cast<unsigned char>(lab.name()[0])) && lab.name().rfind("00_", 0) != 0;
-    if (checked && options_.shadersDir.empty())
+    if (checked && !options_.check)
+        model.check = "check: ./sandbox check " + lab.name().substr(0, 2) + " (--no-check: not run here)";
+    else if (checked && options_.shadersDir.empty())
         checker = std::make_unique<CheckRunner>(
             lab.name(), model.filesToEdit,
             (std::filesystem::canonical("/proc/self/exe").parent_path() / kGraderProgram).string());
@@ -273,7 +275,7 @@ void App::runWindow(Lab& lab, const std::vector<View>& views) {
         model.check = "check: ./sandbox check " + lab.name().substr(0, 2) + " (not of the files of --shaders)";
 
     std::deque<double> frameMs;  // loop periods, for the panel
-    std::vector<double> timedMs, panelMs;  // SANDBOX_TIMINGS=1: render + panel, the panel, finished
+    std::vector<double> timedMs, panelMs, periodMs;  // SANDBOX_TIMINGS=1 (panel: finished)
     const bool timings = timingsWanted();
     std::cout << "view " << views[current].name << ": " << views[current].description << "\n";
     auto lastStart = Clock::now();
@@ -282,6 +284,7 @@ void App::runWindow(Lab& lab, const std::vector<View>& views) {
         frameMs.push_back(std::chrono::duration<double, std::milli>(start - lastStart).count());
         lastStart = start;
         if (frameMs.size() > kFrameTimeWindow) frameMs.pop_front();
+        if (timings && frame_ > 0) periodMs.push_back(frameMs.back());
         context_.pollEvents();
         reloadPrograms(false);
         applyChanges();
@@ -329,7 +332,10 @@ void App::runWindow(Lab& lab, const std::vector<View>& views) {
         context_.swapBuffers();
         if (lastFrame) break;
     }
-    if (timings) std::cerr << "timing frame_ms " << median(timedMs) << "\ntiming panel_ms " << median(panelMs) << "\n";
+    // period_ms: from one frame's start to the next, swap and events included (what fps is).
+    if (timings)
+        std::cerr << "timing frame_ms " << median(timedMs) << "\ntiming panel_ms " << median(panelMs)
+                  << "\ntiming period_ms " << median(periodMs) << "\n";
 }
 
 std::vector<Image> renderLabViews(Lab& lab, Context& context, const std::vector<std::string>& views,

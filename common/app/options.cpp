@@ -55,6 +55,7 @@ Options parseOptions(int argc, const char* const* argv) {
         else if (a == "--list-views") o.listViews = true;
         else if (a == "--set") o.sets.push_back(value());
         else if (a == "--no-panel") o.panel = false;
+        else if (a == "--no-check") o.check = false;
         else if (a == "--info") o.info = true;
         else if (a == "--help" || a == "-h") o.help = true;
         else throw UsageError(a + ": unknown option (see --help)");
@@ -80,6 +81,7 @@ std::string usage(const std::string& program) {
   --list-views        list the views and exit
   --set NAME=VALUE    set a lab parameter (see below)
   --no-panel          window: start with the panel hidden (H shows it)
+  --no-check          window: do not run the lab's public check on start and save
   --info              print GL_VERSION, GL_RENDERER and the back-end, then exit
   --help              this text
 Window keys: drag to orbit, scroll to zoom, 1-9 switch views, R reload shaders,

@@ -22,6 +22,7 @@ struct Options {
     bool listViews = false;
     std::vector<std::string> sets;  // name=value, checked against the lab's Params
     bool panel = true;    // window: show the panel (--no-panel starts with it hidden)
+    bool check = true;    // window: run the lab's public check in the background (--no-check)
     bool info = false;
     bool help = false;
 };
