@@ -7,6 +7,7 @@
 // a framework-owned FBO of the same size, so the lab's code is the same in both modes.
 #include <deque>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,7 @@ public:
     std::vector<std::string> shaderErrors() const;
 
 private:
+    friend class WindowLoop;  // app/window.cpp: runWindow's state and steps
     void reloadPrograms(bool force);
     std::string outputPath(const View& view) const;
 
@@ -96,6 +98,7 @@ private:
     std::vector<std::deque<Program>> failedSetups_;
     OrbitCamera camera_;
     int frame_ = 0;
+    int reloads_ = 0;  // programs rebuilt from changed files
 };
 
 // Renders views of a lab headlessly with the current context and returns them (bottom row
@@ -106,6 +109,10 @@ struct RenderSettings {
     int width = Options::kDefaultSize, height = Options::kDefaultSize;
     std::vector<std::string> sets;
     int frames = 1;
+    // The window's state, for its difference view: these parameters instead of the lab's
+    // defaults and `sets`, and this camera instead of each view's (after one frame with it).
+    std::optional<Params> params;
+    std::optional<OrbitCamera> camera;
 };
 std::vector<Image> renderLabViews(Lab& lab, Context& context, const std::vector<std::string>& views,
                                   const RenderSettings& settings = {});

@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include "core/error.h"
+#include "core/paths.h"
 
 namespace sandbox {
 
@@ -67,6 +68,19 @@ Options parseOptions(int argc, const char* const* argv) {
     return o;
 }
 
+void configureShaderPaths(const Options& o) {
+    std::vector<std::string> overlays;
+    if (o.solution && !isDirectory(sourceRoot() + "/shaders/solutions"))
+        throw UsageError("--solution: the reference solutions are not in this handout (shaders/solutions/ is "
+                         "missing); compare your work with the reference images: ./sandbox check N");
+    if (o.solution) overlays.push_back(sourceRoot() + "/shaders/solutions");
+    if (!o.shadersDir.empty()) {
+        if (!isDirectory(o.shadersDir)) throw UsageError("--shaders " + o.shadersDir + ": no such folder");
+        overlays.push_back(o.shadersDir);
+    }
+    setShaderOverlays(overlays);
+}
+
 std::string usage(const std::string& program) {
     return "usage: " + program + R"( [options]
   --headless          render without a window (default when there is no display)
@@ -85,8 +99,9 @@ std::string usage(const std::string& program) {
   --info              print GL_VERSION, GL_RENDERER and the back-end, then exit
   --help              this text
 Window keys: drag to orbit, scroll to zoom, 1-9 switch views, R reload shaders,
-S save a screenshot, H hide/show the panel, Y yours/reference shaders, C reset the
-camera, Esc quit. The panel sets the parameters (--set) and shows shader errors.
+right-drag turn the light, S save a screenshot, H hide/show the panel, Y show yours /
+the reference / the difference, C reset the camera, Esc quit. The panel sets the
+parameters (--set) and shows shader errors.
 Exit codes: 0 ok, 2 bad usage, 3 shader error, 4 no GL context.
 )";
 }

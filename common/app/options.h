@@ -32,6 +32,10 @@ struct Options {
 Options parseOptions(int argc, const char* const* argv);
 std::string usage(const std::string& program);
 
+// Puts --solution's and --shaders' folders on the shader search path (core/paths.h); throws
+// UsageError when the folder is missing (a handout has no solutions).
+void configureShaderPaths(const Options& options);
+
 // "WxH" with both sides positive; throws UsageError naming the argument.
 void parseSize(const std::string& text, int& width, int& height);
 

@@ -117,16 +117,18 @@ void Panel::drawPanel(const PanelModel& model, Params& params, PanelRequests& re
     if (!model.check.empty()) ImGui::TextWrapped("%s", model.check.c_str());
 
     ImGui::Separator();
-    ImGui::BeginDisabled(!model.solutionAvailable);
-    bool reference = model.solution;
-    if (ImGui::Checkbox((std::string("reference shaders (") + kSolutionKeyName + ")").c_str(), &reference))
-        requests.toggleSolution = true;
+    ImGui::BeginDisabled(!model.referenceAvailable);
+    ImGui::TextUnformatted((std::string("show (") + kShowKeyName + "):").c_str());
+    for (int i = 0; i < kShowingCount; ++i) {
+        if (i > 0) ImGui::SameLine();
+        if (ImGui::RadioButton(showingName(Showing(i)), int(model.showing) == i)) requests.show = i;
+    }
     ImGui::EndDisabled();
     ImGui::PushStyleColor(ImGuiCol_Text, kNoteColour);
-    ImGui::TextWrapped("%s", !model.solutionAvailable ? "no reference solutions in a handout: ./sandbox check N "
-                                                        "compares yours with the reference images"
-                             : model.solution         ? "showing the reference solution"
-                                                      : "showing yours");
+    if (!model.referenceAvailable)
+        ImGui::TextWrapped("no reference here: ./sandbox check N compares yours with the reference images");
+    else if (!model.comparison.empty())
+        ImGui::TextWrapped("%s", model.comparison.c_str());
     ImGui::PopStyleColor();
 
     if (ImGui::CollapsingHeader("Views (1-9)", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -164,7 +166,18 @@ void Panel::drawPanel(const PanelModel& model, Params& params, PanelRequests& re
         ImGui::PopStyleColor();
     }
     ImGui::PushStyleColor(ImGuiCol_Text, kNoteColour);
-    ImGui::TextWrapped("drag: orbit, scroll: zoom, %s: hide this panel, Esc: quit", kHideKeyName);
+    if (model.draggable.size() > 1) {
+        ImGui::TextUnformatted("right-drag turns:");
+        for (const std::string& name : model.draggable) {
+            ImGui::SameLine();
+            if (ImGui::RadioButton(name.c_str(), name == model.dragged)) requests.drag = name;
+        }
+    }
+    if (model.dragged.empty())
+        ImGui::TextWrapped("drag: orbit, scroll: zoom, %s: hide this panel, Esc: quit", kHideKeyName);
+    else
+        ImGui::TextWrapped("drag: orbit, right-drag: turn %s, scroll: zoom, %s: hide this panel, Esc: quit",
+                           model.dragged.c_str(), kHideKeyName);
     ImGui::PopStyleColor();
 
     ImGui::PopItemWidth();

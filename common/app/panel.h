@@ -1,6 +1,6 @@
 #pragma once
 // The window's panel (Dear ImGui): the lab's task and the file to edit, its parameters as
-// sliders, checkboxes and colour pickers, the views, camera reset, yours/reference, the frame
+// sliders, checkboxes and colour pickers, the views, camera reset, yours/reference/difference, the frame
 // time, and the shader errors in red (those even when the panel is hidden). It draws from a
 // small model and reports what the user asked for; the App acts on it. Headless runs never
 // make one, and the App reads the screen before the panel is drawn, so no saved or graded
@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "app/comparison.h"
 #include "app/params.h"
 
 namespace sandbox {
@@ -22,8 +23,11 @@ struct PanelModel {
     std::vector<std::string> filesToEdit;  // root-relative, e.g. "shaders/01_diffuse/diffuse.glsl"
     std::vector<std::string> views;        // "name: description"
     size_t currentView = 0;
-    bool solution = false;                 // the reference shaders are in use
-    bool solutionAvailable = true;         // false in a handout (no shaders/solutions)
+    Showing showing = Showing::Yours;      // yours, the reference or the difference
+    bool referenceAvailable = true;        // the solutions, or a handout's reference images
+    std::string comparison;                // what the reference or difference shows
+    std::vector<std::string> draggable;    // the parameters the right mouse button can turn
+    std::string dragged;                   // the one it turns
     double frameMs = 0.0;                  // median of the last frames
     std::vector<std::string> errors;       // shader errors now, "file:line: message" lines
     std::string notice;                    // the last screenshot's path, a rejected value...
@@ -35,7 +39,8 @@ struct PanelRequests {
     std::vector<std::string> changedParams;  // already set in the Params given to draw()
     int view = -1;                           // >= 0: show this view
     bool resetCamera = false;
-    bool toggleSolution = false;
+    int show = -1;                           // >= 0: show this Showing
+    std::string drag;                        // non-empty: the right mouse button turns this
     bool reload = false;
     bool screenshot = false;
 };
@@ -44,7 +49,7 @@ class Panel {
 public:
     // Keys, shown in the panel and handled by the App.
     static constexpr const char* kHideKeyName = "H";
-    static constexpr const char* kSolutionKeyName = "Y";
+    static constexpr const char* kShowKeyName = "Y";
     static constexpr const char* kCameraKeyName = "C";
     // Where the panel sits (window pixels, top left), so that tests know its widgets.
     static constexpr float kX = 0.0f, kY = 0.0f, kWidth = 300.0f;

@@ -142,6 +142,12 @@ void Params::set(const std::string& assignment) {
     it->second.value = parsed;
 }
 
+void Params::setDrag(const std::string& name, Drag drag) {
+    if (!std::holds_alternative<glm::vec3>(entry(name).value))
+        throw std::logic_error("parameter '" + name + "' is not a vec3: it cannot be dragged");
+    entries_.at(name).drag = drag;
+}
+
 const Params::Entry& Params::entry(const std::string& name) const {
     auto it = entries_.find(name);
     if (it == entries_.end()) throw std::logic_error("parameter '" + name + "' was never declared");

@@ -51,12 +51,19 @@ public:
     // Sets a value of the declared type (std::logic_error otherwise).
     void setValue(const std::string& name, const Value& value);
 
+    // A vec3 the window's right mouse button turns about the camera's target: a point in
+    // world space (a light's position) or a world-space direction (towards a light).
+    enum class Drag { None, Point, Direction };
+    void setDrag(const std::string& name, Drag drag);  // std::logic_error unless a vec3
+    Drag drag(const std::string& name) const { return entry(name).drag; }
+
 private:
     struct Entry {
         Value value;
         std::string description;
         Value defaultValue;
         std::optional<Range> range;
+        Drag drag = Drag::None;
     };
     const Entry& entry(const std::string& name) const;
     std::vector<std::string> order_;

@@ -17,6 +17,7 @@ void declareShadingParams(Params& params, ShadingStage stage, const Lighting& de
                    "I, the point light's intensity (a surface at distance r receives I / r^2)");
     params.declare(param::kLightPosition, defaults.light.position,
                    "the light's position in world space (except in views that say they place their own light)");
+    params.setDrag(param::kLightPosition, Params::Drag::Point);
 }
 
 Lighting shadingFromParams(const Params& params, ShadingStage stage, const Lighting& defaults) {

@@ -28,6 +28,7 @@ const glm::vec3 kSceneCentre = 0.5f * (kSceneMin + kSceneMax);
 void declareLightParams(sandbox::Params& params) {
     params.declare(kLightType, std::string("directional"), "directional (orthographic light camera) or spot (perspective)");
     params.declare(kLightDir, kLightDirection, "directional: the direction towards the light (world space)");
+    params.setDrag(kLightDir, sandbox::Params::Drag::Direction);
     params.declare(kLightSize, kDefaultLightSize, "the area light's side (world units) for soft and ray_traced; 0: a point light");
     params.declare(kMapSize, kDefaultMapSize, "the shadow map's size in texels (square)",
                    sandbox::Params::Range{16.0f, 4096.0f});

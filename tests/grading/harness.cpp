@@ -54,11 +54,8 @@ constexpr double kReportMarginSeconds = 0.5;
 constexpr double kMinRunSeconds = 0.1;
 // Time limits are rounded down to this, so that messages read "timed out after 2.5 s".
 constexpr double kLimitResolutionSeconds = 0.1;
-constexpr const char* kReferenceImages = "tests/graded/reference-images";
 // Jail users may pass through a scratch folder to the folders of their own in it, not list it.
 constexpr mode_t kScratchMode = 0711;
-// 32-bit FNV-1a, which names a reference image rendered with --set values.
-constexpr std::uint32_t kFnvOffsetBasis = 2166136261u, kFnvPrime = 16777619u;
 
 // A float texture of one input per case, row by row.
 GLuint uploadInputs(const std::vector<GpuCase>& cases, int which, int width, int height) {
@@ -268,22 +265,6 @@ double secondsForStudentCode() {
 }
 
 bool haveReferenceSolutions() { return sandbox::isDirectory(sandbox::sourceRoot() + "/shaders/solutions"); }
-
-std::string referenceImageFolder() { return sandbox::sourceRoot() + "/" + kReferenceImages; }
-
-std::string referenceImageName(const std::string& lab, const std::string& view, const sandbox::RenderSettings& settings) {
-    std::string name = lab + "/" + view + "_" + std::to_string(settings.width) + "x" + std::to_string(settings.height) +
-                       "_f" + std::to_string(settings.frames);
-    if (!settings.sets.empty()) {
-        std::uint32_t hash = kFnvOffsetBasis;  // FNV-1a of the --set values, in order
-        for (const std::string& s : settings.sets)
-            for (const char c : s + "\n") hash = (hash ^ std::uint8_t(c)) * kFnvPrime;
-        char hex[16];
-        std::snprintf(hex, sizeof hex, "_%08x", hash);
-        name += hex;
-    }
-    return name + ".png";
-}
 
 void useShaders(Shaders which) {
     side() = which;

@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "app/app.h"
+#include "app/reference_images.h"
 #include "image/compare.h"
 #include "image/image.h"
 #include "worker_protocol.h"
@@ -47,10 +48,9 @@ enum class Shaders {
 };
 void useShaders(Shaders which);
 
-// Where a handout's reference images are (rendered by the instructor's build) and their name
-// for one view: "<lab>/<view>_<W>x<H>_f<frames>[_<hash of the --set values>].png".
-std::string referenceImageFolder();
-std::string referenceImageName(const std::string& lab, const std::string& view, const sandbox::RenderSettings& settings);
+// Where a handout's reference images are and their names: app/reference_images.h.
+using sandbox::referenceImageFolder;
+using sandbox::referenceImageName;
 bool haveReferenceSolutions();
 
 // ---- GLSL functions on the GPU ----

@@ -10,9 +10,16 @@ window's picture with ImageMagick's `import` and compares it with the headless p
   shader_error       a broken shader shows its error (red text, bottom) over the last picture,
                      the terminal prints file:line; fixing the file clears it
   slider             a click at the left end of the intensity slider darkens the picture
-  reference_switch   the starter is black; Y switches to the reference (lit), Y again back
+  reference_switch   the starter is black; Y shows the reference (lit), Y the difference (the
+                     grader's heat map and share of differing pixels, against an oracle made
+                     here from the headless pictures), Y yours again
+  light_drag         a right-drag of D pixels turns the light by D * 0.4 degrees about world +y
+                     through the camera's target: the picture is the headless one with that light
+  handout            in a handout (SANDBOX_ROOT: no solutions, a shipped reference image) Y shows
+                     the shipped image, Y the difference from it
 Usage: check_panel.py BIN_DIR SOURCE_ROOT (needs Xvfb, xdotool, ImageMagick)
 """
+import math
 import os
 import re
 import shutil
@@ -32,6 +39,13 @@ CHECK_TIMEOUT_S = 120  # the lab's public check, run by the window in the backgr
 XVFB_ATTEMPTS = 3
 XVFB_READY_S = 10
 SETTLE_S = 1.5           # frames to render after a change (llvmpipe, a shared machine)
+DIFFERENCE_S = 4         # a difference renders the lab twice afresh, after the state settled
+GRADER_TOLERANCE = 3     # image/compare.h CompareOptions: channel levels, and a shift of
+GRADER_SHIFT = 1         # this many pixels (both ways) still counts as a match
+MARKED_LEVEL = 40        # a heat-map pixel brighter than this marks a differing pixel
+SHARE_TOLERANCE = 0.005  # the window's share against the oracle's (GLX and EGL round alike)
+DEGREES_PER_PIXEL = 0.4  # the window's orbit and light drag (app/window.cpp)
+DRAG_PIXELS = 100
 START_TIMEOUT_S = 60
 
 failures = []
@@ -70,6 +84,53 @@ def red_pixels(a, x0=0, y0=0, x1=W, y1=H):
             i = 3 * (y * W + x)
             n += a[i] > 200 and a[i + 1] < 140 and a[i + 2] < 140
     return n
+
+
+def grader_bad(expected, actual):
+    """The pixels the grader's comparison (image/compare.h) counts as differing: those whose
+    colour has no match within GRADER_SHIFT pixels in the other picture, either way."""
+    def near(a, b, x, y):
+        i = 3 * (y * W + x)
+        for yy in range(max(0, y - GRADER_SHIFT), min(H, y + GRADER_SHIFT + 1)):
+            for xx in range(max(0, x - GRADER_SHIFT), min(W, x + GRADER_SHIFT + 1)):
+                j = 3 * (yy * W + xx)
+                if all(abs(a[i + c] - b[j + c]) <= GRADER_TOLERANCE for c in range(3)):
+                    return True
+        return False
+    bad = set()
+    for y in range(H):
+        for x in range(W):
+            i = 3 * (y * W + x)
+            if all(abs(expected[i + c] - actual[i + c]) <= GRADER_TOLERANCE for c in range(3)):
+                continue  # matches where it is
+            if not near(actual, expected, x, y) or not near(expected, actual, x, y):
+                bad.add((x, y))
+    return bad
+
+
+def heat_map_agrees(picture, bad):
+    """The share of pixels where the heat map's marking disagrees with the oracle's set."""
+    wrong = 0
+    for y in range(H):
+        for x in range(W):
+            i = 3 * (y * W + x)
+            wrong += (max(picture[i:i + 3]) > MARKED_LEVEL) != ((x, y) in bad)
+    return wrong / float(W * H)
+
+
+def printed_share(output):
+    """The last share the window printed for a difference, 0..1, or None."""
+    found = re.findall(r"difference: ([0-9.]+)% of the pixels differ", output)
+    return float(found[-1]) / 100.0 if found else None
+
+
+def check_difference(name, win, picture, bad):
+    marked = heat_map_agrees(picture, bad)
+    share = printed_share(win.output())
+    want = len(bad) / float(W * H)
+    check(name, marked < SAME_FRACTION and share is not None and abs(share - want) <= SHARE_TOLERANCE,
+          f"the heat map disagrees with the oracle at {marked:.1%} of the pixels; the window says "
+          f"{share if share is None else f'{share:.2%}'} differ, the oracle {want:.2%}")
 
 
 def headless(out, *args):
@@ -115,6 +176,13 @@ class Window:
         subprocess.run(["xdotool", "click", "1"], check=True)
         time.sleep(SETTLE_S)
 
+    def right_drag(self, dx):
+        x, y = W // 2, H // 2
+        subprocess.run(["xdotool", "mousemove", "--window", self.id, str(x), str(y), "mousedown", "3", "sleep", "0.3",
+                        "mousemove", "--window", self.id, str(x + dx), str(y), "sleep", "0.3", "mouseup", "3"],
+                       check=True)
+        time.sleep(SETTLE_S)
+
     def picture(self, name):
         path = os.path.join(self.tmp, name + ".png")
         subprocess.run(["import", "-window", self.id, path], check=True)
@@ -147,6 +215,45 @@ def rewrite(path, text):
     os.utime(path, (later, later))
 
 
+def light_drag_oracle():
+    """The light after a right-drag of DRAG_PIXELS: turned about world +y through the view's
+    camera target (the origin) by DRAG_PIXELS * DEGREES_PER_PIXEL degrees."""
+    out = subprocess.run([f"{BIN}/{LAB}", "--help"], check=True, capture_output=True, text=True).stdout
+    x, y, z = (float(v) for v in re.search(r"^\s*light = ([-0-9.e]+),([-0-9.e]+),([-0-9.e]+)", out, re.M).groups())
+    t = math.radians(DRAG_PIXELS * DEGREES_PER_PIXEL)
+    return f"{math.cos(t) * x + math.sin(t) * z},{y},{-math.sin(t) * x + math.cos(t) * z}"
+
+
+def check_handout(tmp, black):
+    """A handout's root (SANDBOX_ROOT): the shaders without the solutions, the student-file
+    list and one shipped reference image of the view, rendered here with the solutions."""
+    root = os.path.join(tmp, "handout")
+    shutil.copytree(os.path.join(ROOT, "shaders"), os.path.join(root, "shaders"),
+                    ignore=shutil.ignore_patterns("solutions"))
+    shutil.copytree(os.path.join(ROOT, "assets"), os.path.join(root, "assets"))
+    solutions = os.path.join(ROOT, "shaders", "solutions")
+    with open(os.path.join(root, "shaders", "student-files.txt"), "w") as f:
+        for folder, _, files in os.walk(solutions):
+            for name in files:
+                f.write(os.path.relpath(os.path.join(folder, name), solutions) + "\n")
+    os.makedirs(os.path.join(root, "labs"))
+    open(os.path.join(root, "labs", "student-files.txt"), "w").close()
+    images = os.path.join(root, "tests", "graded", "reference-images", LAB)
+    os.makedirs(images)
+    shipped = headless(os.path.join(images, f"shaded_{W}x{H}_f1.png"), "--solution")
+    win = Window(tmp, "--no-panel", "--no-check", env={"SANDBOX_ROOT": root})
+    try:
+        win.key("y")
+        shown = differing(win.picture("handout_reference"), shipped)
+        check("handout: Y shows the shipped reference image", shown < SAME_FRACTION, f"{shown:.1%} differ from it")
+        win.key("y")
+        time.sleep(DIFFERENCE_S)
+        check_difference("handout: the difference from the shipped image", win, win.picture("handout_difference"),
+                         grader_bad(shipped, black))
+    finally:
+        win.close()
+
+
 def start_xvfb():
     """Starts Xvfb on a free display and waits until it answers; returns the process after
     setting DISPLAY. A server that does not answer (it lost its display number to another
@@ -165,7 +272,8 @@ def start_xvfb():
 
 def launch_xvfb():
     read, write = os.pipe()
-    server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "1024x768x24", "-nolisten", "tcp"],
+    server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "1024x768x24", "-nolisten", "tcp",
+                               "-noreset"],
                               pass_fds=[write], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     os.close(write)
     with os.fdopen(read) as f:
@@ -267,11 +375,29 @@ def run_checks():
             win.key("y")
             solved = differing(win.picture("reference"), reference)
             win.key("y")
+            time.sleep(DIFFERENCE_S)
+            heat = win.picture("difference")
+            win.key("y")
             back = differing(win.picture("starter_again"), black)
             check("reference_switch", starter < SAME_FRACTION and solved < SAME_FRACTION and back < SAME_FRACTION,
                   f"starter {starter:.1%}, reference {solved:.1%}, back {back:.1%} differ from headless")
+            check_difference("difference from the reference solutions", win, heat, grader_bad(reference, black))
         finally:
             win.close()
+
+        light = light_drag_oracle()
+        turned = headless(os.path.join(tmp, "headless_turned.png"), "--solution", "--set", "light=" + light)
+        win = Window(tmp, "--no-panel", "--no-check", "--solution")
+        try:
+            win.right_drag(DRAG_PIXELS)
+            dragged = differing(win.picture("dragged"), turned)
+            moved = differing(turned, reference)
+            check("light_drag", dragged < SAME_FRACTION and moved > DIFFERENT_FRACTION,
+                  f"{dragged:.1%} differ from headless with light={light} ({moved:.1%} differ from before the drag)")
+        finally:
+            win.close()
+
+        check_handout(tmp, black)
     finally:
         if failures:
             print("pictures kept in " + tmp)
