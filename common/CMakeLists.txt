@@ -8,6 +8,12 @@ target_compile_definitions(sandbox_common PUBLIC
   SANDBOX_SOURCE_ROOT="${SANDBOX_SOURCE_ROOT}"
   GLFW_INCLUDE_NONE)
 target_compile_options(sandbox_common PRIVATE -Wall -Wextra)
+# GLM, the GL loader and the standard library, parsed once for the framework and every lab
+# (cmake/Lab.cmake reuses it). A header is only used with the macros it was made with, so
+# every user compiles with -pthread (_REENTRANT), as OpenEXR's flags make this library.
+target_compile_options(sandbox_common PUBLIC -pthread)
+target_precompile_headers(sandbox_common PRIVATE <glm/glm.hpp> <glm/gtc/matrix_transform.hpp> "gl/gl.h"
+                          <deque> <functional> <map> <memory> <optional> <string> <variant> <vector>)
 target_link_libraries(sandbox_common
   PUBLIC glad glm::glm
   PRIVATE glfw PkgConfig::EGL PkgConfig::STB tinyobjloader::tinyobjloader PkgConfig::OPENEXR ${CMAKE_DL_LIBS})

@@ -5,9 +5,29 @@
 # Every test that uses GL runs once per headless back-end, chosen by $SANDBOX_GL.
 set(SANDBOX_HEADLESS_BACKENDS osmesa egl)
 
+# Test code is built for speed of building (its time goes into GL, not its own code): outside
+# Debug builds -O1 and no debug information (half the compile time of -O2 -g), and one
+# precompiled GoogleTest + GLM header, made once and shared. A header
+# is only used with the macros it was made with: every target gets -pthread (_REENTRANT), which
+# OpenEXR's flags give some of them.
+set(SANDBOX_TEST_PCH <gtest/gtest.h> <glm/glm.hpp> <glm/gtc/matrix_transform.hpp>
+    <functional> <map> <sstream> <string> <vector>)
+add_library(sandbox_test_pch OBJECT "${CMAKE_CURRENT_SOURCE_DIR}/support/pch.cpp")
+target_link_libraries(sandbox_test_pch PRIVATE GTest::gtest glm::glm)
+function(sandbox_fast_test_build target)
+  target_compile_options(${target} PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O1 -g0> -pthread -Winvalid-pch)
+  if(target STREQUAL "sandbox_test_pch")
+    target_precompile_headers(${target} PRIVATE ${SANDBOX_TEST_PCH})
+  else()
+    target_precompile_headers(${target} REUSE_FROM sandbox_test_pch)
+  endif()
+endfunction()
+sandbox_fast_test_build(sandbox_test_pch)
+
 function(sandbox_add_test_program name folder)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp")
   add_executable(${name} ${sources})
+  sandbox_fast_test_build(${name})
   target_link_libraries(${name} PRIVATE sandbox_common GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     SANDBOX_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -48,6 +68,7 @@ add_library(grading_results STATIC grading/registry.cpp grading/diagnosis.cpp gr
                                    grading/worker_protocol.cpp)
 target_include_directories(grading_results PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/grading")
 target_link_libraries(grading_results PUBLIC GTest::gtest glm::glm PRIVATE nlohmann_json::nlohmann_json)
+sandbox_fast_test_build(grading_results)
 if(TARGET unit_tests)
   target_link_libraries(unit_tests PRIVATE grading_results nlohmann_json::nlohmann_json)
 endif()
@@ -57,6 +78,7 @@ pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)
 add_library(grading_engine STATIC grading/harness.cpp grading/gl_worker.cpp grading/containment.cpp)
 target_include_directories(grading_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/grading" "${CMAKE_SOURCE_DIR}/labs")
 target_link_libraries(grading_engine PUBLIC grading_results sandbox_common GTest::gtest PkgConfig::SECCOMP)
+sandbox_fast_test_build(grading_engine)
 
 # The GL worker (grading/gl_worker.h) runs student shaders jailed: a program of its own with
 # every lab and none of the graded tests.
@@ -72,6 +94,7 @@ file(GLOB grader_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/grading/
 list(FILTER grader_sources EXCLUDE REGEX "/graded/probes/")
 add_executable(grader ${grader_sources})
 add_dependencies(grader grader_gl_worker)
+sandbox_fast_test_build(grader)
 # The folder decides a graded test's visibility (grading/registry.h).
 file(GLOB public_graded_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/graded/public/*.cpp")
 set_source_files_properties(${public_graded_sources} PROPERTIES COMPILE_DEFINITIONS GRADED_PUBLIC_TEST)

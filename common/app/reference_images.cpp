@@ -3,7 +3,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
-#include <regex>
 
 #include "core/paths.h"
 
@@ -14,9 +13,16 @@ constexpr const char* kReferenceImages = "tests/graded/reference-images";
 // 32-bit FNV-1a, which names a reference image rendered with --set values.
 constexpr std::uint32_t kFnvOffsetBasis = 2166136261u, kFnvPrime = 16777619u;
 
-std::string regexEscaped(const std::string& text) {
-    static const std::regex special(R"([.^$|()\[\]{}*+?\\])");
-    return std::regex_replace(text, special, R"(\$&)");
+// "<W>x<H>_f<frames>.png" -> the settings; nothing for any other name.
+std::optional<RenderSettings> parseSizeAndFrames(const std::string& rest) {
+    int width = 0, height = 0, frames = 0, used = 0;
+    if (std::sscanf(rest.c_str(), "%5dx%5d_f%4d.png%n", &width, &height, &frames, &used) != 3) return std::nullopt;
+    if (size_t(used) != rest.size() || width < 1 || height < 1 || frames < 1) return std::nullopt;
+    RenderSettings settings;
+    settings.width = width;
+    settings.height = height;
+    settings.frames = frames;
+    return settings;
 }
 
 }  // namespace
@@ -41,19 +47,16 @@ std::optional<ShippedReference> shippedReference(const std::string& lab, const s
     const std::filesystem::path folder = std::filesystem::path(referenceImageFolder()) / lab;
     std::error_code error;
     if (!std::filesystem::is_directory(folder, error)) return std::nullopt;
-    const std::regex pattern(regexEscaped(view) + R"(_(\d{1,5})x(\d{1,5})_f(\d{1,4})\.png)");
+    const std::string prefix = view + "_";
     std::optional<ShippedReference> best;
     for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
         const std::string name = entry.path().filename().string();
-        std::smatch m;
-        if (!entry.is_regular_file(error) || !std::regex_match(name, m, pattern)) continue;
-        RenderSettings settings;
-        settings.width = std::stoi(m[1]);
-        settings.height = std::stoi(m[2]);
-        settings.frames = std::stoi(m[3]);
-        if (best && long(settings.width) * settings.height <= long(best->settings.width) * best->settings.height)
+        if (!entry.is_regular_file(error) || name.rfind(prefix, 0) != 0) continue;
+        const std::optional<RenderSettings> settings = parseSizeAndFrames(name.substr(prefix.size()));
+        if (!settings) continue;
+        if (best && long(settings->width) * settings->height <= long(best->settings.width) * best->settings.height)
             continue;
-        best = ShippedReference{entry.path().string(), settings};
+        best = ShippedReference{entry.path().string(), *settings};
     }
     return best;
 }
