@@ -9,6 +9,8 @@
 #include <ostream>
 #include <sstream>
 
+#include "report_text.h"
+
 namespace grading {
 namespace {
 
@@ -57,27 +59,6 @@ std::vector<std::string> split(const std::string& s, const std::string& sep) {
         parts.push_back(s.substr(start, at - start));
     parts.push_back(s.substr(start));
     return parts;
-}
-
-std::string xmlEscape(const std::string& s) {
-    std::string out;
-    for (unsigned char c : s) {
-        if (c == '&') out += "&amp;";
-        else if (c == '<') out += "&lt;";
-        else if (c == '>') out += "&gt;";
-        else if (c == '"') out += "&quot;";
-        else if (c < 0x20 && c != '\n' && c != '\t') out += ' ';  // not allowed in XML 1.0
-        else out += char(c);
-    }
-    return out;
-}
-
-// At most `bytes` bytes, never cutting a UTF-8 character (the messages hold Chinese terms).
-std::string truncateUtf8(const std::string& s, size_t bytes) {
-    constexpr unsigned char kContinuationMask = 0xC0, kContinuation = 0x80;
-    size_t n = std::min(bytes, s.size());
-    while (n > 0 && n < s.size() && (static_cast<unsigned char>(s[n]) & kContinuationMask) == kContinuation) --n;
-    return s.substr(0, n);
 }
 
 std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); }
