@@ -45,7 +45,8 @@ get_property(lab_targets GLOBAL PROPERTY SANDBOX_LAB_TARGETS)
 # processes and writes the results (grading/), and every lab, linked in to render in-process.
 # The result model and its writers are a library of their own, unit-tested without GL.
 add_library(grading_results STATIC grading/registry.cpp grading/diagnosis.cpp grading/results.cpp
-                                   grading/worker_protocol.cpp grading/report_text.cpp)
+                                   grading/worker_protocol.cpp grading/function_plot.cpp grading/plot_svg.cpp
+                                   grading/report_text.cpp)
 target_include_directories(grading_results PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/grading")
 target_link_libraries(grading_results PUBLIC GTest::gtest glm::glm PRIVATE nlohmann_json::nlohmann_json)
 if(TARGET unit_tests)

@@ -9,6 +9,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "plot_svg.h"
 #include "report_text.h"
 
 namespace grading {
@@ -17,6 +18,9 @@ namespace {
 constexpr char kField = '\t';
 constexpr const char* kImageSeparator = ";";
 constexpr const char* kImagePartSeparator = "|";
+// "end", the test, passed or failed, the message, the images[, the plots]: a line without
+// plots is still a test's end (the tamper tests forge such lines, and must still be refused).
+constexpr size_t kEndFieldsWithoutPlots = 5, kEndFields = 6;
 constexpr size_t kTableMessageWidth = 72;
 constexpr int kJsonIndent = 2;
 // PrairieLearn's limit less room for what follows the last image (the closing brackets).
@@ -103,7 +107,8 @@ std::string endLine(const TestResult& r) {
                   i.diff + kImagePartSeparator + differing.str();
     }
     std::string line = "end";
-    for (const std::string& f : {r.test.fullName(), std::string(r.passed ? "passed" : "failed"), r.message, images})
+    for (const std::string& f :
+         {r.test.fullName(), std::string(r.passed ? "passed" : "failed"), r.message, images, encodePlots(r.plots)})
         line += kField + escapeLine(f);
     return line + "\n";
 }
@@ -114,7 +119,7 @@ ChildReport parseChildReport(const std::string& text) {
     for (std::string line; std::getline(in, line);) {
         const std::vector<std::string> f = split(line, std::string(1, kField));
         if (f.size() == 2 && f[0] == "start") report.started.push_back(unescapeLine(f[1]));
-        if (f.size() != 5 || f[0] != "end") continue;
+        if ((f.size() != kEndFields && f.size() != kEndFieldsWithoutPlots) || f[0] != "end") continue;
         TestResult r;
         const std::string full = unescapeLine(f[1]);
         r.test.suite = full.substr(0, full.find('.'));
@@ -127,6 +132,7 @@ ChildReport parseChildReport(const std::string& text) {
                 const auto p = split(triple, kImagePartSeparator);
                 if (p.size() == 5) r.images.push_back({p[0], p[1], p[2], p[3], std::atof(p[4].c_str())});
             }
+        if (f.size() == kEndFields) r.plots = decodePlots(unescapeLine(f[5]));
         report.finished.push_back(r);
     }
     return report;
@@ -331,6 +337,9 @@ h2 { border-bottom: 1px solid #ccc; }
 pre { white-space: pre-wrap; margin: 0.3em 0; }
 figure { display: inline-block; margin: 0.5em 1em 0.5em 0; text-align: center; }
 figure img { width: 256px; image-rendering: pixelated; border: 1px solid #999; }
+figure.plot { display: block; text-align: left; }
+figure.plot figcaption { max-width: 560px; font-size: 0.9em; }
+details { margin: 0.3em 0; }
 </style></head><body>
 <h1>Grading report</h1>
 )";
@@ -348,6 +357,14 @@ figure img { width: 256px; image-rendering: pixelated; border: 1px solid #999; }
                     out << "<figure><img src=\"" << xmlEscape(path) << "\" alt=\"" << caption << "\"><figcaption>"
                         << caption << "</figcaption></figure>\n";
                 out << "</div>\n";
+            }
+            for (const FunctionPlot& plot : t.plots) {
+                const std::string figure = "<figure class=\"plot\">\n" + plotSvg(plot) + "<figcaption>" +
+                                           xmlEscape(plotCaption(plot)) + "</figcaption></figure>\n";
+                if (t.passed)
+                    out << "<details><summary>" << xmlEscape(plot.function) << ": the plot of yours against expected</summary>\n"
+                        << figure << "</details>\n";
+                else out << figure;
             }
             out << "</div>\n";
         }

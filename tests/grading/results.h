@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "function_plot.h"
 #include "registry.h"
 
 namespace grading {
@@ -22,6 +23,7 @@ struct TestResult {
     bool passed = false;
     std::string message;  // feedback; empty when passed
     std::vector<ImageTriple> images;
+    std::vector<FunctionPlot> plots;  // a function test's yours against expected (function_plot.h)
     int score() const { return passed ? test.points : 0; }
 };
 
@@ -67,6 +69,8 @@ std::string prairielearnJson(const std::vector<LabResult>& labs, const RunSummar
 std::string classroomJson(const std::vector<LabResult>& labs, const RunSummary& run);
 std::string base64(const std::string& bytes);
 std::string junitXml(const std::vector<LabResult>& labs);
+// Expected | Yours | Difference per image test, a plot per function test (plot_svg.h): open
+// on a failing test, folded away on a passing one.
 std::string htmlReport(const std::vector<LabResult>& labs);
 
 }  // namespace grading
