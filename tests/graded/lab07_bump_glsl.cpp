@@ -407,7 +407,7 @@ GRADED_TEST(Lab07, HeightDifferencesMatchFormula, 5) {
     const FunctionCheck check = differenceCheck(exact.maps);
     std::string likely =
         likelyOf(asSuspects(differenceSuspects(exact.maps)), GlslSeen{exact.cases, onNearest, exact.maps}, check);
-    if (likely.empty() && matchesOracle(check, exact.cases, onNearest))
+    if (likely.empty() && agreesWithOracle(check, exact.cases, onNearest))
         likely =
             "heights read with texelFetch (or otherwise unfiltered), not texture(): right on GL_NEAREST maps, "
             "wrong on GL_LINEAR ones, so the map's own filtering (the lab's map is mipmapped) is lost. Read h(u, "

@@ -552,7 +552,7 @@ struct Checked {
 };
 bool isRight(const Checked& f) {
     const Run& run = f.run();
-    return bool(matchesOracle(f.check(run.map), run.cases, run.got));
+    return agreesWithOracle(f.check(run.map), run.cases, run.got);
 }
 // "function: its likely mistake" for a wrong function, a wrong callee's first.
 std::string cause(const Checked& f) {

@@ -112,6 +112,7 @@ public:
     }
     void OnTestStart(const ::testing::TestInfo& info) override {
         currentImages().clear();
+        currentPlots().clear();
         messages_.clear();
         write(startLine(infoOf(info)));
         // The default action of SIGALRM ends the process: a hang becomes "timed out".
@@ -127,6 +128,7 @@ public:
         r.passed = info.result()->Passed();
         r.message = messages_;
         for (const auto& i : currentImages()) r.images.push_back({i.label, i.expected, i.yours, i.diff, i.differing});
+        r.plots = currentPlots();
         write(endLine(r));
     }
 

@@ -462,6 +462,18 @@ std::vector<ImageArtefact>& currentImages() {
     return images;
 }
 
+std::vector<FunctionPlot>& currentPlots() {
+    static std::vector<FunctionPlot> plots;
+    return plots;
+}
+
+void recordPlot(const FunctionPlot& plot) {
+    auto& plots = currentPlots();
+    const auto same = std::find_if(plots.begin(), plots.end(), [&](const FunctionPlot& p) { return p.function == plot.function; });
+    if (same != plots.end()) *same = plot;
+    else if (plots.size() < kMaxPlotsPerTest) plots.push_back(plot);
+}
+
 ::testing::AssertionResult imagesMatch(const std::string& label, const sandbox::Image& expected,
                                        const sandbox::Image& yours, const sandbox::CompareOptions& options) {
     const sandbox::CompareResult r = sandbox::compareImages(expected, yours, options);

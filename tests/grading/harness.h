@@ -13,6 +13,7 @@
 #include "app/app.h"
 #include "image/compare.h"
 #include "image/image.h"
+#include "function_plot.h"
 #include "worker_protocol.h"
 
 namespace grading {
@@ -133,6 +134,12 @@ struct ImageArtefact {
     double differing = 0;                       // the share of pixels that differ
 };
 std::vector<ImageArtefact>& currentImages();
+
+// The function plots the current test has recorded (function_check.h's matchesOracle), for
+// the listener; recording a function's plot again replaces the earlier one (a test may check
+// once, then again with the likely mistake named).
+std::vector<FunctionPlot>& currentPlots();
+void recordPlot(const FunctionPlot& plot);
 
 // ---- messages ----
 // `text` with, at each position, the first of `names` that starts there replaced (paths of
