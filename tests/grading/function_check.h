@@ -32,10 +32,12 @@ inline bool closeEnough(const glm::vec4& e, const glm::vec4& g, float relative =
 // against one quantity of the case, in the lecture's terms. A check that names none has no plot.
 inline constexpr int kWholeResult = -1;  // the channel of a y that reads the whole result (a dot product)
 struct PlotAxes {
-    std::string x, y;                          // "n·l", "Ld / (kd I / r²)"
-    std::function<float(const GpuCase&)> xOf;  // finite
-    // y of a result (the oracle's or yours) in an output channel. Where the oracle's y is not
-    // finite the case has no point in these terms (kd = 0 in that channel, say).
+    std::string x, y;  // short, they label the axes: "n·l", "Ld / (kd I / r²)"
+    std::string note;  // what the caption adds: what a symbol is, what y is when right
+    // x of a case in an output channel (most ignore the channel: n·l is the same for R, G, B).
+    std::function<float(const GpuCase&, int channel)> xOf;
+    // y of a result (the oracle's or yours) in an output channel. Where x or the oracle's y is
+    // not finite the case has no point in these terms (kd = 0 in that channel, say).
     std::function<float(const GpuCase&, const glm::vec4& result, int channel)> yOf;
     // A point per case and channel; {kWholeResult}: one per case, wrong where the case is.
     std::vector<int> channels = {0};
@@ -43,6 +45,19 @@ struct PlotAxes {
     std::function<bool(const GpuCase&)> shows;  // which cases are plotted; all when unset
     bool named() const { return xOf && yOf; }
 };
+
+inline const std::vector<int> kRgbChannels = {0, 1, 2};
+// A y of PlotAxes: a result's channel over the case's own factor in that channel, e.g.
+// Ld / (kd I / r²); not finite where the factor is 0 (no point there).
+inline auto channelOver(std::function<glm::vec3(const GpuCase&)> factor) {
+    return [factor](const GpuCase& c, const glm::vec4& result, int channel) { return result[channel] / factor(c)[channel]; };
+}
+// A y of PlotAxes: the result's channel as it is.
+inline float resultChannel(const GpuCase&, const glm::vec4& result, int channel) { return result[channel]; }
+// An x of PlotAxes that is the same in every channel.
+inline auto sameInEveryChannel(std::function<float(const GpuCase&)> x) {
+    return [x](const GpuCase& c, int) { return x(c); };
+}
 
 struct FunctionCheck {
     std::string function;                               // "lambertDiffuse"
@@ -75,15 +90,14 @@ inline bool agreesWithOracle(const FunctionCheck& check, const std::vector<GpuCa
 inline FunctionPlot plotOf(const FunctionCheck& check, const std::vector<GpuCase>& cases,
                            const std::vector<glm::vec4>& got, const std::vector<bool>& agrees) {
     const PlotAxes& axes = check.plot;
-    FunctionPlot plot{check.function, axes.x, axes.y, axes.xScale, axes.yScale, int(cases.size()), 0, 0, {}};
+    FunctionPlot plot{check.function, axes.x, axes.y, axes.note, axes.xScale, axes.yScale, int(cases.size()), 0, 0, {}};
     std::vector<PlotPoint> all;
     for (size_t i = 0; i < cases.size(); ++i) {
         plot.wrongCases += !agrees[i];
         if (axes.shows && !axes.shows(cases[i])) continue;
         const glm::vec4 want = check.expected(cases[i]);
-        const float x = axes.xOf(cases[i]);
         for (const int channel : axes.channels) {
-            const float expected = axes.yOf(cases[i], want, channel);
+            const float x = axes.xOf(cases[i], channel), expected = axes.yOf(cases[i], want, channel);
             if (!std::isfinite(x) || !std::isfinite(expected)) continue;
             const bool channelWrong = channel == kWholeResult || !std::isfinite(got[i][channel]) ||
                                       !closeEnough(want[channel], got[i][channel], check.relativeTolerance);

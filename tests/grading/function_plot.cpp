@@ -76,6 +76,7 @@ bool plotOf(const json& j, FunctionPlot& plot) {
     plot.function = labelOf(j, "function");
     plot.xLabel = labelOf(j, "x");
     plot.yLabel = labelOf(j, "y");
+    plot.note = labelOf(j, "note");
     plot.xScale = scaleOf(j, "xScale");
     plot.yScale = scaleOf(j, "yScale");
     plot.cases = countOf(j, "cases");
@@ -131,6 +132,7 @@ std::string encodePlots(const std::vector<FunctionPlot>& plots) {
         list.push_back({{"function", plot.function},
                         {"x", plot.xLabel},
                         {"y", plot.yLabel},
+                        {"note", plot.note},
                         {"xScale", plot.xScale == AxisScale::Log ? kLogText : kLinearText},
                         {"yScale", plot.yScale == AxisScale::Log ? kLogText : kLinearText},
                         {"cases", plot.cases},

@@ -20,6 +20,7 @@ struct PlotPoint {
 struct FunctionPlot {
     std::string function;        // "lambertDiffuse"
     std::string xLabel, yLabel;  // in the lecture's terms: "n·l", "Ld / (kd I / r²)"
+    std::string note;            // for the caption: "max(0, n·l) when right"
     AxisScale xScale = AxisScale::Linear, yScale = AxisScale::Linear;
     int cases = 0, wrongCases = 0;  // of the whole check
     int candidates = 0;             // the points there were before choosePoints

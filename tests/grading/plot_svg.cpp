@@ -49,8 +49,13 @@ bool extentOf(const std::vector<double>& values, Range& r) {
     return any;
 }
 
+// Whether an extent is one value but for rounding (yours · l of a unit l, say).
+bool degenerate(const Range& r) {
+    return r.span() <= kDegenerateSpan * std::max({std::abs(r.lo), std::abs(r.hi), 1.0});
+}
+
 Range widenedAndPadded(Range r) {
-    if (r.span() == 0) {
+    if (degenerate(r)) {
         const double half = std::max(std::abs(r.lo), 1.0) / 2;
         r = {r.lo - half, r.hi + half};
     }
@@ -80,7 +85,7 @@ Frame frameOf(const FunctionPlot& plot) {
     if (extentOf(yours, all)) {
         if (!haveExpected) y = all;
         else {
-            const double reach = kYoursReach * (e.span() > 0 ? e.span() : std::max(std::abs(e.lo), 1.0));
+            const double reach = kYoursReach * (degenerate(e) ? std::max(std::abs(e.lo), 1.0) : e.span());
             y = {std::min(e.lo, std::max(all.lo, e.lo - reach)), std::max(e.hi, std::min(all.hi, e.hi + reach))};
         }
     } else if (!haveExpected) {
@@ -200,13 +205,13 @@ void legend(std::ostringstream& out) {
     };
     std::vector<Entry> entries = {
         {"<circle cx=\"0\" cy=\"-4\" r=\"" + num(kRingRadius) + "\" fill=\"none\" stroke=\"" + kExpectedColour + "\"/>",
-         "expected (the lecture's formula)"},
+         "expected (the formula)"},
         {"<circle cx=\"0\" cy=\"-4\" r=\"" + num(kDotRadius + 0.7) + "\" fill=\"" + kYoursColour + "\"/>", "yours, right"},
         {"<path d=\"M-3.5 -7.5l7 7m-7 0l7 -7\" stroke=\"" + std::string(kYoursColour) + "\" stroke-width=\"1.6\"/>",
          "yours, wrong"},
-        {"<path d=\"M0 -9l-4 7h8z\" fill=\"" + std::string(kYoursColour) + "\"/>", "yours, beyond the axis"},
+        {"<path d=\"M0 -9l-4 7h8z\" fill=\"" + std::string(kYoursColour) + "\"/>", "yours beyond the axis"},
     };
-    constexpr double kMarkerWidth = 12, kCharWidth = 6.2;  // about, at kFontSize
+    constexpr double kMarkerWidth = 12, kCharWidth = 6.6;  // about, at kFontSize
     double x = kPlotAreaLeft;
     out << "<g font-size=\"" << kFontSize << "\">\n";
     for (const Entry& e : entries) {
@@ -267,8 +272,9 @@ std::string plotSvg(const FunctionPlot& plot) {
 }
 
 std::string plotCaption(const FunctionPlot& plot) {
-    std::string text = plot.function + ": " + plot.yLabel + " against " + plot.xLabel + ", yours and expected; " +
-                       std::to_string(plot.wrongCases) + " of " + std::to_string(plot.cases) + " inputs wrong";
+    std::string text = plot.function + ": " + plot.yLabel + " against " + plot.xLabel + ", yours and expected";
+    if (!plot.note.empty()) text += " (" + plot.note + ")";
+    text += "; " + std::to_string(plot.wrongCases) + " of " + std::to_string(plot.cases) + " inputs wrong";
     if (plot.points.size() < size_t(plot.candidates))
         text += "; " + std::to_string(plot.points.size()) + " of its " + std::to_string(plot.candidates) +
                 " points shown";

@@ -338,7 +338,7 @@ pre { white-space: pre-wrap; margin: 0.3em 0; }
 figure { display: inline-block; margin: 0.5em 1em 0.5em 0; text-align: center; }
 figure img { width: 256px; image-rendering: pixelated; border: 1px solid #999; }
 figure.plot { display: block; text-align: left; }
-figure.plot figcaption { max-width: 560px; font-size: 0.9em; }
+figure.plot figcaption { max-width: 640px; font-size: 0.9em; }
 details { margin: 0.3em 0; }
 </style></head><body>
 <h1>Grading report</h1>

@@ -22,7 +22,7 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr double kPixel = 0.06;  // the SVG's coordinates have one decimal
 
 FunctionPlot plotOf(const std::vector<PlotPoint>& points) {
-    FunctionPlot plot{"lambertDiffuse", "n·l", "Ld / (kd I / r²)", AxisScale::Linear, AxisScale::Linear,
+    FunctionPlot plot{"lambertDiffuse", "n·l", "Ld / (kd I / r²)", "max(0, n·l) when right", AxisScale::Linear, AxisScale::Linear,
                       int(points.size()), 0, int(points.size()), points};
     for (const PlotPoint& p : points) plot.wrongCases += p.wrong;
     return plot;
@@ -128,6 +128,24 @@ TEST(FunctionPlot, NaNInfinityAndHugeValuesGoToTheBandOrTheEdge) {
     double lo = -kYoursReach, hi = 1 + kYoursReach;
     pad(lo, hi);
     EXPECT_NEAR(markers(svg, "expected")[1].y, pixelY(1, lo, hi), kPixel);
+}
+
+TEST(FunctionPlot, AnExpectedValueThatIsConstantButForRoundingIsOneValue) {
+    // yours · l of a unit l: 1 in the last bits only; the axis must not magnify the rounding.
+    const std::vector<PlotPoint> right = {{0, 1 - 1e-7f, 1, false}, {1, 1 + 1e-7f, 1, false}};
+    // All of it one value: widened to 1 ± 1/2.
+    double lo = 0.5, hi = 1.5;
+    pad(lo, hi);
+    EXPECT_NEAR(markers(plotSvg(plotOf(right)), "expected")[1].y, pixelY(1, lo, hi), kPixel);
+    // The span counts as 1, so yours reaches 2 below: -1 is shown, and the extent is [-1, 1].
+    std::vector<PlotPoint> reversed = right;
+    reversed.push_back({2, 1, -1, true});
+    const std::string svg = plotSvg(plotOf(reversed));
+    lo = -1, hi = 1;
+    pad(lo, hi);
+    EXPECT_NEAR(markers(svg, "yours wrong")[0].y, pixelY(-1, lo, hi), kPixel);
+    reversed.back().yours = -1.5f;
+    EXPECT_EQ(markers(plotSvg(plotOf(reversed)), "yours beyond").size(), 1u) << "-1.5 is beyond 1 - 2";
 }
 
 TEST(FunctionPlot, LogAxesMapDecadesAndPutValuesAtOrBelowZeroAtTheBottom) {
