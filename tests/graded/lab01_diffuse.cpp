@@ -39,6 +39,7 @@ std::vector<GpuCase> pointAndLightCases() {
     }
     return cases;
 }
+float distanceToLight(const GpuCase& c) { return glm::length(vec3(c.in[1]) - vec3(c.in[0])); }
 std::string describePointAndLight(const GpuCase& c) {
     return "p = " + str(vec3(c.in[0])) + ", lightPosition = " + str(vec3(c.in[1]));
 }
@@ -75,9 +76,14 @@ std::string toLightHint(const std::vector<GpuCase>& cases, const std::vector<vec
 GRADED_TEST(Lab01, ToLightIsUnitAndTowardsTheLight, 10) {
     const auto cases = pointAndLightCases();
     const auto got = runStudent(kIncludes, kToLightBody, cases);
-    FunctionCheck check{"toLight",
-                        [](const GpuCase& c) { return vec4(oracle::toLight(vec3(c.in[0]), vec3(c.in[1])), 0.0f); },
-                        describePointAndLight, toLightHint(cases, got)};
+    const auto l = [](const GpuCase& c) { return oracle::toLight(vec3(c.in[0]), vec3(c.in[1])); };
+    // Your l along the true one: 1 for a unit l towards the light, r unnormalised, -1 reversed.
+    const FunctionCheck check = withPlot(
+        {"toLight", [l](const GpuCase& c) { return vec4(l(c), 0.0f); }, describePointAndLight, toLightHint(cases, got)},
+        {"r = ‖lightPosition − p‖", "yours · l", "l: the unit vector towards the light; 1 when right",
+         sameInEveryChannel(distanceToLight),
+         [l](const GpuCase& c, const vec4& result, int) { return glm::dot(vec3(result), l(c)); }, {kWholeResult},
+         AxisScale::Log});
     expectOk(matchesOracle(check, cases, got));
 }
 
@@ -98,7 +104,9 @@ GRADED_TEST(Lab01, SquaredDistance, 8) {
               "the energy I spreads over a sphere of area 4πr², so I / r² arrives; return dot(d, d), d = lightPosition "
               "- p."
             : "r² = ||lightPosition - p||² = dot(d, d) with d = lightPosition - p.";
-    expectOk(matchesOracle({"squaredDistance", oracleOf, describePointAndLight, hint}, cases, got));
+    const PlotAxes parabola{"r = ‖lightPosition − p‖", "r²", "a line of slope 2 on these log scales when right",
+                            sameInEveryChannel(distanceToLight), resultChannel, {0}, AxisScale::Log, AxisScale::Log};
+    expectOk(matchesOracle(withPlot({"squaredDistance", oracleOf, describePointAndLight, hint}, parabola), cases, got));
 }
 
 constexpr float kMinR2 = 1e-2f, kMaxR2 = 1e4f;
@@ -121,8 +129,19 @@ GRADED_TEST(Lab01, LambertMatchesFormula, 15) {
         cases.push_back(lambertCase(
             {in.colour(kZeroChannelChance), in.logUniform(kMinI, kMaxI), in.logUniform(kMinR2, kMaxR2), n, l}));
     }
-    const FunctionCheck check{"lambertDiffuse", lambertOracle, describeLambert,
-                              "漫反射着色 Diffuse shading: Ld = kd (I / r²) max(0, n·l), with kd per RGB channel."};
+    // Ld over kd I / r² in each channel: the cosine law max(0, n·l) itself.
+    const FunctionCheck check = withPlot(
+        {"lambertDiffuse", lambertOracle, describeLambert,
+         "漫反射着色 Diffuse shading: Ld = kd (I / r²) max(0, n·l), with kd per RGB channel."},
+        {"n·l", "Ld / (kd I / r²)", "each channel; max(0, n·l) when right", sameInEveryChannel([](const GpuCase& c) {
+             const Lambert x = lambertOf(c);
+             return glm::dot(x.n, x.l);
+         }),
+         channelOver([](const GpuCase& c) {
+             const Lambert x = lambertOf(c);
+             return x.kd * (x.I / x.r2);
+         }),
+         kRgbChannels});
     expectOk(matchesOracle(check, cases, runStudent(kIncludes, kLambertBody, cases)));
 }
 

@@ -105,11 +105,33 @@ std::string likelySpecularMistake(const std::vector<SpecularInput>& inputs, cons
         kSpecularTolerance, MostOf::AllResults);
 }
 
+// ---- the plot: the cosine under the power, against n . h ----
+
+// Ls / (ks I/r^2) = max(0, n . h)^p: its p-th root is the cosine itself, the same line for every p.
+float pthRoot(float v, float p) { return std::copysign(std::pow(std::abs(v), 1.0f / p), v); }
+float cosineUnderThePower(const GpuCase& c, const glm::vec4& result, int channel) {
+    const SpecularInput s = decode(c);
+    return pthRoot(result[channel] / falloff(s)[channel], s.p);
+}
+// Where max(0, n . h)^p is tiny, Ls is 0 or a denormal (which the GPU may flush to 0), and its
+// root says nothing of n . h; above this the root is n . h.
+constexpr float kLeastPlottedLobe = 1e-20f;
+bool lobeIsShown(const GpuCase& c) {
+    const SpecularInput s = decode(c);
+    return nDotH(s) <= 0.0f || lobe(nDotH(s), s.p) >= kLeastPlottedLobe;
+}
+const PlotAxes kSpecularPlot{"n·h", "(Ls / (ks I/r²))^(1/p)",
+                             "each channel: the cosine under the exponent p, max(0, n·h) when right",
+                             sameInEveryChannel([](const GpuCase& c) { return nDotH(decode(c)); }), cosineUnderThePower,
+                             kRgbChannels, AxisScale::Linear, AxisScale::Linear, lobeIsShown};
+
 // blinnPhongSpecular on `inputs` against the oracle, with the likely mistake named first.
 ::testing::AssertionResult specularMatchesOracle(const std::vector<SpecularInput>& inputs, const std::string& hint) {
     const std::vector<glm::vec4> got = evaluateSpecular(inputs);
-    FunctionCheck check{"blinnPhongSpecular", [](const GpuCase& c) { return glm::vec4(expectedLs(decode(c)), 0.0f); },
-                        [](const GpuCase& c) { return describe(decode(c)); }, hint, kSpecularTolerance};
+    const FunctionCheck check =
+        withPlot({"blinnPhongSpecular", [](const GpuCase& c) { return glm::vec4(expectedLs(decode(c)), 0.0f); },
+                  [](const GpuCase& c) { return describe(decode(c)); }, hint, kSpecularTolerance},
+                 kSpecularPlot);
     return matchesOracleNaming(check, likelySpecularMistake(inputs, got), encodeAll(inputs), got);
 }
 

@@ -101,10 +101,13 @@ GRADED_TEST(Lab03, AmbientIsKaIa, 15) {
 
     const auto ka = [](const GpuCase& c) { return glm::vec3(c.in[0]); };
     const auto Ia = [](const GpuCase& c) { return glm::vec3(c.in[1]); };
-    FunctionCheck check{
-        "ambient", [&](const GpuCase& c) { return glm::vec4(oracle::ambient(ka(c), Ia(c)), 0.0f); },
-        [&](const GpuCase& c) { return "ka = " + str(ka(c)) + ", Ia = " + str(Ia(c)); },
-        "环境光着色 Ambient shading: La = ka Ia, channel by channel (ka.r Ia.r, ka.g Ia.g, ka.b Ia.b)."};
+    // La / ka against Ia, channel by channel: the line La / ka = Ia.
+    const FunctionCheck check = withPlot(
+        {"ambient", [&](const GpuCase& c) { return glm::vec4(oracle::ambient(ka(c), Ia(c)), 0.0f); },
+         [&](const GpuCase& c) { return "ka = " + str(ka(c)) + ", Ia = " + str(Ia(c)); },
+         "环境光着色 Ambient shading: La = ka Ia, channel by channel (ka.r Ia.r, ka.g Ia.g, ka.b Ia.b)."},
+        {"Ia", "La / ka", "each channel; Ia when right", [&](const GpuCase& c, int channel) { return Ia(c)[channel]; }, channelOver(ka),
+         kRgbChannels});
     const std::vector<CaseSuspect> suspects = {
         {"ambient returns vec3(0.0), the starter's TODO: return ka * Ia.",
          [](const GpuCase&) { return glm::vec3(0.0f); }},

@@ -401,12 +401,15 @@ GRADED_TEST(Lab05, PerspectiveVaryingMatchesFormula, 3) {
     const auto uv = [](const GpuCase& c) { return glm::vec2(c.in[0]); };
     const auto w = [](const GpuCase& c) { return c.in[0].z; };
     const auto got = graded::runStudent({tm::kTextureMappingFile}, "result = vec4(perspectiveVarying(in0.xy, in0.z), 0.0);", cases);
-    const FunctionCheck check{
-        "perspectiveVarying",
-        [&](const GpuCase& c) { return glm::vec4(uv(c) / w(c), 1.0f / w(c), 0.0f); },
-        [&](const GpuCase& c) { return "uv = (" + str(uv(c).x) + ", " + str(uv(c).y) + "), w = " + str(w(c)); },
-        "perspectiveVarying(uv, w) = vec3(uv / w, 1 / w): what the rasteriser may interpolate on the screen "
-        "(noperspective) is linear there only divided by w."};
+    // Each component over what it divides, (u, v, 1): 1 / w for all three.
+    const FunctionCheck check = withPlot(
+        {"perspectiveVarying", [&](const GpuCase& c) { return glm::vec4(uv(c) / w(c), 1.0f / w(c), 0.0f); },
+         [&](const GpuCase& c) { return "uv = (" + str(uv(c).x) + ", " + str(uv(c).y) + "), w = " + str(w(c)); },
+         "perspectiveVarying(uv, w) = vec3(uv / w, 1 / w): what the rasteriser may interpolate on the screen "
+         "(noperspective) is linear there only divided by w."},
+        {"w", "yours ÷ (u, v, 1)", "each component; 1 / w when right", sameInEveryChannel(w),
+         channelOver([&](const GpuCase& c) { return glm::vec3(uv(c), 1.0f); }), kRgbChannels, AxisScale::Log,
+         AxisScale::Log});
     expectOk(graded::matchesOracleOrSuspect(
         check,
         {{kAffine, [&](const GpuCase& c) { return glm::vec3(uv(c), 1.0f); }},
@@ -426,12 +429,15 @@ GRADED_TEST(Lab05, PerspectiveCorrectMatchesFormula, 3) {
     }
     const auto q = [](const GpuCase& c) { return glm::vec3(c.in[0]); };
     const auto got = graded::runStudent({tm::kTextureMappingFile}, "result = vec4(perspectiveCorrect(in0.xyz), 0.0, 0.0);", cases);
-    const FunctionCheck check{
-        "perspectiveCorrect",
-        [&](const GpuCase& c) { return glm::vec4(glm::vec2(q(c)) / q(c).z, 0.0f, 0.0f); },
-        [&](const GpuCase& c) { return "the interpolated (uv / w, 1 / w) = " + str(q(c)); },
-        "perspectiveCorrect(interpolated) = interpolated.xy / interpolated.z: the blended uv / w over the blended "
-        "1 / w."};
+    // uv over the interpolated uv / w: w, the inverse of the interpolated 1 / w.
+    const FunctionCheck check = withPlot(
+        {"perspectiveCorrect", [&](const GpuCase& c) { return glm::vec4(glm::vec2(q(c)) / q(c).z, 0.0f, 0.0f); },
+         [&](const GpuCase& c) { return "the interpolated (uv / w, 1 / w) = " + str(q(c)); },
+         "perspectiveCorrect(interpolated) = interpolated.xy / interpolated.z: the blended uv / w over the blended "
+         "1 / w."},
+        {"the interpolated 1 / w", "yours ÷ the interpolated uv / w", "each component; w when right",
+         sameInEveryChannel([&](const GpuCase& c) { return q(c).z; }), channelOver(q), {0, 1}, AxisScale::Log,
+         AxisScale::Log});
     expectOk(graded::matchesOracleOrSuspect(
         check,
         {{kNotDivided, [&](const GpuCase& c) { return glm::vec3(glm::vec2(q(c)), 0.0f); }},

@@ -235,11 +235,15 @@ const std::vector<graded::Suspect<GpuCase>> kReflectSuspects = {
      "about v.",
      [](const GpuCase& c) { return oracle::reflectDirection(viewOf(c), normalOf(c)); }},
 };
-const grading::FunctionCheck kReflectCheck{
-    "reflectDirection",
-    [](const GpuCase& c) { return glm::vec4(oracle::reflectDirection(normalOf(c), viewOf(c)), 0.0f); },
-    [](const GpuCase& c) { return "n = " + str(normalOf(c)) + ", v = " + str(viewOf(c)); },
-    "The mirror direction: r = 2 (n . v) n - v, with v the unit vector from the surface TOWARDS the camera."};
+// r . n against n . v: the mirror keeps the angle to the normal, r . n = n . v.
+const grading::FunctionCheck kReflectCheck = grading::withPlot(
+    {"reflectDirection", [](const GpuCase& c) { return glm::vec4(oracle::reflectDirection(normalOf(c), viewOf(c)), 0.0f); },
+     [](const GpuCase& c) { return "n = " + str(normalOf(c)) + ", v = " + str(viewOf(c)); },
+     "The mirror direction: r = 2 (n . v) n - v, with v the unit vector from the surface TOWARDS the camera."},
+    {"n·v", "r·n", "r yours; n·v when right: the mirror keeps the angle to the normal",
+     grading::sameInEveryChannel([](const GpuCase& c) { return glm::dot(normalOf(c), viewOf(c)); }),
+     [](const GpuCase& c, const glm::vec4& result, int) { return glm::dot(glm::vec3(result), normalOf(c)); },
+     {grading::kWholeResult}});
 
 }  // namespace
 

@@ -297,17 +297,23 @@ const std::vector<Suspect<GpuCase>> kDisplacementSuspects = {
     {"moved inwards: p' = p + kn h n, out along the normal (the heights are above the surface).",
      [](const GpuCase& c) { return glm::vec3(displaced(c, -unitNormalOf(c), heightOf(c), displacementKnOf(c))); }},
 };
-const FunctionCheck kDisplacementCheck{
-    "displacedPosition",
-    [](const GpuCase& c) {
-        return asResult(oracle::displacedPosition(glm::dvec3(positionOf(c)), glm::dvec3(displacementNormalOf(c)),
-                                                  heightOf(c), displacementKnOf(c)));
-    },
-    [](const GpuCase& c) {
-        return "p = " + str(positionOf(c)) + ", normal = " + str(displacementNormalOf(c)) +
-               ", h = " + str(heightOf(c)) + ", kn = " + str(displacementKnOf(c));
-    },
-    "p' = p + kn h n, n = normalize(normal)."};
+// How far p' moved along n against kn h: the same, p' = p + kn h n.
+const FunctionCheck kDisplacementCheck = withPlot(
+    {"displacedPosition",
+     [](const GpuCase& c) {
+         return asResult(oracle::displacedPosition(glm::dvec3(positionOf(c)), glm::dvec3(displacementNormalOf(c)),
+                                                   heightOf(c), displacementKnOf(c)));
+     },
+     [](const GpuCase& c) {
+         return "p = " + str(positionOf(c)) + ", normal = " + str(displacementNormalOf(c)) + ", h = " + str(heightOf(c)) +
+                ", kn = " + str(displacementKnOf(c));
+     },
+     "p' = p + kn h n, n = normalize(normal)."},
+    {"kn h", "(p' − p) · n", "p' yours, n = normalize(normal); kn h when right", sameInEveryChannel([](const GpuCase& c) { return displacementKnOf(c) * heightOf(c); }),
+     [](const GpuCase& c, const glm::vec4& result, int) {
+         return float(glm::dot(glm::dvec3(glm::vec3(result)) - glm::dvec3(positionOf(c)), unitNormalOf(c)));
+     },
+     {kWholeResult}});
 
 const FunctionCheck kTangentNormalCheck{
     "tangentSpaceNormal", [](const GpuCase& c) { return asResult(oracle::tangentSpaceNormal(dOf(c))); },

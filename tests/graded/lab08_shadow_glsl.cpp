@@ -228,9 +228,13 @@ CaseSuspects coordinatesSuspects() {
          }},
     };
 }
+// Each coordinate against its NDC (xyz / w): the line 0.5 NDC + 0.5.
 FunctionCheck coordinatesCheck() {
-    return {"shadowCoordinates", [](const GpuCase& c) { return glm::vec4(oracle::shadowCoordinates(c.in[0]), 0.0f); },
-            [](const GpuCase& c) { return "lightClip = " + str(c.in[0]); }, kCoordinatesHint};
+    return withPlot({"shadowCoordinates", [](const GpuCase& c) { return glm::vec4(oracle::shadowCoordinates(c.in[0]), 0.0f); },
+                     [](const GpuCase& c) { return "lightClip = " + str(c.in[0]); }, kCoordinatesHint},
+                    {"NDC = lightClip.xyz / lightClip.w", "coords", "each component; 0.5 NDC + 0.5 when right",
+                     [](const GpuCase& c, int channel) { return c.in[0][channel] / c.in[0].w; },
+                     resultChannel, {0, 1, 2}});
 }
 
 // A shadow test turned by the knobs of its typical mistakes.
@@ -276,12 +280,22 @@ std::string describeMapCase(const DepthMap& map, const GpuCase& c, const char* r
     if (radiusName) s += ", " + std::string(radiusName) + " " + str(radiusOf(c)) + " texels";
     return s;
 }
+// V against how much farther the point is than what the map saw: a step from 1 to 0 at 0.
 FunctionCheck shadowTestCheck(const DepthMap& map) {
-    return mapCheck(
-        "shadowTest", [&map](const GpuCase& c) { return oracle::shadowTest(map, coordsOf(c), biasOf(c)); }, kShadowTestHint,
-        [&map](const GpuCase& c) {
-            return describeMapCase(map, c, nullptr) + ", the map's depth there " + str(map.depthAt(glm::vec2(coordsOf(c))));
-        });
+    return withPlot(
+        mapCheck(
+            "shadowTest", [&map](const GpuCase& c) { return oracle::shadowTest(map, coordsOf(c), biasOf(c)); },
+            kShadowTestHint,
+            [&map](const GpuCase& c) {
+                return describeMapCase(map, c, nullptr) + ", the map's depth there " + str(map.depthAt(glm::vec2(coordsOf(c))));
+            }),
+        {"coords.z − bias − the map's depth", "V",
+         "the depth at coords.xy; V: 1 lit, 0 in shadow; when right V = 0 past 0 (a nearer point hid it), but 1 where "
+         "coords.z > 1 (beyond the far plane)",
+         sameInEveryChannel([&map](const GpuCase& c) {
+             return coordsOf(c).z - biasOf(c) - map.depthAt(glm::vec2(coordsOf(c)));
+         }),
+         resultChannel});
 }
 
 glm::vec3 normalOf(const GpuCase& c) { return glm::vec3(c.in[0]); }
@@ -325,17 +339,20 @@ CaseSuspects slopeSuspects() {
 // tan(acos(n . l)) is as right as sqrt(1 - c^2) / c: GPU acos is off by up to ~5e-4 radians near
 // c = 1, where tan is small; the mistakes are off by far more.
 constexpr float kSlopeTolerance = 1e-3f;
+// The slope term on its own against n . l: tan(theta), steep at grazing light.
 FunctionCheck slopeCheck() {
-    return {"slopeScaledBias",
-            [](const GpuCase& c) {
-                return scalar4(oracle::slopeScaledBias(normalOf(c), lightOf(c), constantOf(c), slopeOf(c)));
-            },
-            [](const GpuCase& c) {
-                return "n = " + str(normalOf(c)) + ", l = " + str(lightOf(c)) + " (n . l = " +
-                       str(glm::dot(normalOf(c), lightOf(c))) + "), constantBias " + str(constantOf(c)) + ", slopeBias " +
-                       str(slopeOf(c));
-            },
-            kSlopeHint, kSlopeTolerance};
+    return withPlot(
+        {"slopeScaledBias",
+         [](const GpuCase& c) { return scalar4(oracle::slopeScaledBias(normalOf(c), lightOf(c), constantOf(c), slopeOf(c))); },
+         [](const GpuCase& c) {
+             return "n = " + str(normalOf(c)) + ", l = " + str(lightOf(c)) + " (n . l = " +
+                    str(glm::dot(normalOf(c), lightOf(c))) + "), constantBias " + str(constantOf(c)) + ", slopeBias " +
+                    str(slopeOf(c));
+         },
+         kSlopeHint, kSlopeTolerance},
+        {"n·l", "(bias − constantBias) / slopeBias", "tan θ when right, cos θ = n·l clamped to [kMinCosine, 1]",
+         sameInEveryChannel([](const GpuCase& c) { return glm::dot(normalOf(c), lightOf(c)); }),
+         [](const GpuCase& c, const glm::vec4& result, int) { return (result.x - constantOf(c)) / slopeOf(c); }});
 }
 
 // The kernel's step between taps, in texture coordinates: the contract's (radius / kTaps
@@ -463,13 +480,17 @@ CaseSuspects penumbraSuspects() {
         {"(dR - dB) L without / dB: w = (dR - dB) L / dB.", w([](float dR, float dB, float L) { return (dR - dB) * L; })},
     };
 }
+// w / L against (dR - dB) / dB: the same, by similar triangles.
 FunctionCheck penumbraCheck() {
-    return {"penumbraWidth",
-            [](const GpuCase& c) { return scalar4(oracle::penumbraWidth(dROf(c), dBOf(c), lightSizeOfPenumbra(c))); },
-            [](const GpuCase& c) {
-                return "dReceiver " + str(dROf(c)) + ", dBlocker " + str(dBOf(c)) + ", lightSize " + str(lightSizeOfPenumbra(c));
-            },
-            kPenumbraHint};
+    return withPlot(
+        {"penumbraWidth", [](const GpuCase& c) { return scalar4(oracle::penumbraWidth(dROf(c), dBOf(c), lightSizeOfPenumbra(c))); },
+         [](const GpuCase& c) {
+             return "dReceiver " + str(dROf(c)) + ", dBlocker " + str(dBOf(c)) + ", lightSize " + str(lightSizeOfPenumbra(c));
+         },
+         kPenumbraHint},
+        {"(dReceiver − dBlocker) / dBlocker", "w / lightSize", "equal when right, by similar triangles",
+         sameInEveryChannel([](const GpuCase& c) { return (dROf(c) - dBOf(c)) / dBOf(c); }),
+         [](const GpuCase& c, const glm::vec4& result, int) { return result.x / lightSizeOfPenumbra(c); }});
 }
 
 // PCSS with its radius from `radius` (coords, the blocker's depth, L, nearFar) and its blocker search by `blocker`.

@@ -155,13 +155,22 @@ GRADED_TEST(Lab03, AmbientIndependentOfLight, 15) {
                ", eye " + str(glm::vec3(c.in[3])) + " (so n·l = " + str(glm::dot(b.n, b.l)) + ", n·v = " +
                str(glm::dot(b.n, b.v)) + ", r² = " + str(b.lightDistance * b.lightDistance) + ")";
     };
-    const FunctionCheck check{
+    const auto yourLaOf = [&](const GpuCase& c) { return glm::vec3(yourLa[size_t(paletteEntry(c))]); };
+    // L over your own La against n·l: 1 everywhere, whatever the light does.
+    const PlotAxes constant{"n·l", "L / La",
+                            "each channel, La your ambient(m.ka, Ia); 1 when right, whatever the light does",
+                            sameInEveryChannel([&](const GpuCase& c) {
+                                const Built& b = built[size_t(&c - cases.data())];
+                                return glm::dot(b.n, b.l);
+                            }),
+                            channelOver(yourLaOf), kRgbChannels};
+    const FunctionCheck check = withPlot({
         "blinnPhong (on inputs where Ld = Ls = 0)",
         [&](const GpuCase& c) { return yourLa[size_t(paletteEntry(c))]; }, describe,
         "环境光 Blinn-Phong 模型假定环境光着色不依赖于任何光线 (ambient shading does not depend on any light): where the "
         "diffuse and specular terms are 0 (the surface faces away from the light and from h, or kd = ks = 0), "
         "L = La = ka Ia exactly, whatever the light's position and intensity and the normal n." +
-            kUsesAmbient};
+            kUsesAmbient}, constant);
     expectOk(matchesOracleNaming(check, likely, cases, got));
 }
 

@@ -112,18 +112,29 @@ void expectHighlightPanelShows(int panel, const RenderCheck& check) {
     expectShows(check, scene, image, reference, panelOrigin(panel, kHighlightView), highlight, kHighlightWhere);
 }
 
+// The plot of a built function test: yours along the unit vector a case was built to give
+// (its length and sign: 1 when right, 0 where the case must give (0, 0, 0)) against `x`.
+struct AlongTheBuilt {
+    std::string x, y, note;
+    std::function<float(size_t)> xOf;  // of a case's index
+};
+
 // A GLSL function of the student's `file`, `call` on each case, against the value each case was
 // built to give (`expected`, by the case's index), with the hidden diagnosis's likely mistake
 // first in the hint.
 void expectBuilt(const char* file, const std::string& function, const std::string& call,
                  const std::vector<GpuCase>& cases, const std::vector<glm::vec3>& expected,
-                 const std::function<std::string(size_t)>& describe, const std::string& hint) {
+                 const std::function<std::string(size_t)>& describe, const std::string& hint, const AlongTheBuilt& plot) {
     useShaders(Shaders::Student);
     const auto got = evaluateGlsl(asInTheLab(file), "result = vec4(" + call + ", 0.0);", cases);
     // matchesOracle shows one of `cases` itself: its index is its place in the vector.
     const auto index = [&cases](const GpuCase& c) { return size_t(&c - cases.data()); };
-    const FunctionCheck check{function, [&](const GpuCase& c) { return glm::vec4(expected[index(c)], 0.0f); },
-                              [&](const GpuCase& c) { return describe(index(c)); }, hint};
+    const FunctionCheck check = withPlot(
+        {function, [&](const GpuCase& c) { return glm::vec4(expected[index(c)], 0.0f); },
+         [&](const GpuCase& c) { return describe(index(c)); }, hint},
+        {plot.x, plot.y, plot.note, sameInEveryChannel([&](const GpuCase& c) { return plot.xOf(index(c)); }),
+         [&](const GpuCase& c, const glm::vec4& result, int) { return glm::dot(glm::vec3(result), expected[index(c)]); },
+         {kWholeResult}});
     expectOk(graded::matchesOracleNaming(check, diagnosis(FunctionSeen{cases, got}), cases, got));
 }
 
@@ -161,7 +172,15 @@ GRADED_TEST(Lab04, FaceNormal, 6) {
         "N = (dPdx × dPdy) / ‖dPdx × dPdy‖ is a unit vector, perpendicular to both derivatives, and in THIS "
         "order (x then y) it points out of a triangle that is counter-clockwise seen from the camera: outward. "
         "Where dPdx × dPdy = (0, 0, 0) (parallel derivatives: no plane) return vec3(0.0): normalize(vec3(0.0)) "
-        "is 0/0 = NaN.");
+        "is 0/0 = NaN.",
+        {"the angle between dPdx and dPdy (°)", "yours · N",
+         "N: the plane's unit normal, (0, 0, 0) where dPdx and dPdy span none; the angle 0 where one is (0, 0, 0); 1 "
+         "when right",
+         [&](size_t i) {
+             const glm::vec3 a{cases[i].in[0]}, b{cases[i].in[1]};
+             if (a == none || b == none) return 0.0f;
+             return glm::degrees(std::acos(glm::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0f, 1.0f)));
+         }});
 }
 
 GRADED_TEST(Lab04, FlatIsConstantPerTriangle, 6) {
@@ -238,7 +257,9 @@ GRADED_TEST(Lab04, InterpolatedNormalIsRenormalised, 5) {
         },
         "Phong 着色法: 利用重心坐标插值三角形顶点的法向量, 需要对插值后的法向量进行归一化 — "
         "interpolatedNormal(n) = n / ‖n‖, a unit vector in the direction of n; for n = (0, 0, 0) (no direction) "
-        "vec3(0.0), never NaN (normalize(vec3(0.0)) is 0/0).");
+        "vec3(0.0), never NaN (normalize(vec3(0.0)) is 0/0).",
+        {"‖n‖", "yours · n / ‖n‖", "n: the interpolated normal; 1 when right, 0 for n = (0, 0, 0)",
+         [&](size_t i) { return glm::length(glm::vec3(cases[i].in[0])); }});
 }
 
 GRADED_TEST(Lab04, PhongShadingPerPixel, 7) {
