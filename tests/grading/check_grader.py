@@ -2,7 +2,8 @@
 """Proves the grader can fail: the reference solutions get full marks, the unmodified
 starters do not, and every typical mistake in tests/mistakes/ loses the points of the test it
 names, with a message that names the mistake. Also checks results.json against Gradescope's
-schema and that report.html shows the images it names.
+schema, that report.html shows the images it names, and that its function tests' plots are
+well-formed SVG with numbers for coordinates, open on a failing test and folded on a passing one.
 
 A mistake is a file tests/mistakes/NN_lab/<name>.patch (tests/mistakes/README.md): a header
 that says what the grader must say about it, then a unified diff from the reference solution
@@ -29,6 +30,7 @@ import re
 import subprocess
 import sys
 import tempfile
+from xml.etree import ElementTree
 
 import jsonschema
 
@@ -70,6 +72,34 @@ def check_report(out):
     for src in re.findall(r'<img src="([^"]+)"', html):
         if not os.path.isfile(os.path.join(out, src)):
             fail(f"report.html shows {src}, which does not exist")
+    check_plots(out, html)
+
+
+PLACES = ("cx", "cy", "x", "y", "x1", "x2", "y1", "y2", "d")
+
+
+def check_plots(out, html):
+    """Every function plot of report.html is well-formed SVG whose coordinates are numbers (a
+    student's NaN or Inf must never reach them)."""
+    for svg in re.findall(r"<svg .*?</svg>", html, re.S):
+        try:
+            root = ElementTree.fromstring(svg)
+        except ElementTree.ParseError as e:
+            fail(f"{out}/report.html: a plot is not well-formed SVG ({e}): {svg[:200]}")
+            continue
+        for element in root.iter():
+            for name in PLACES:
+                value = element.get(name)
+                if value is not None and re.search(r"nan|inf", value, re.I):
+                    fail(f"{out}/report.html: a plot's {name}=\"{value}\" is not a number")
+
+
+def plots_by_test(html):
+    """(passed, open plots, folded plots) of each test block of report.html."""
+    blocks = re.findall(r'<div class="test( failed)?">(.*?)\n</div>\n(?=<div class="test|<h2>|</body>)', html, re.S)
+    for failed, body in blocks:
+        folded = len(re.findall(r"<details>.*?<svg ", body, re.S))
+        yield not failed, body.count("<svg ") - folded, folded
 
 
 def by_lab(results):
@@ -156,6 +186,12 @@ def main():
             images = f.read().count("<figure>")
         if images == 0:
             fail("report.html of the solutions shows no Expected | Yours | Difference images")
+        with open(os.path.join(work, "solution", "report.html"), encoding="utf-8") as f:
+            plots = list(plots_by_test(f.read()))
+        if not any(folded for _, _, folded in plots):
+            fail("report.html of the solutions shows no function test's plot (folded away, as it passed)")
+        if any(shown for _, shown, _ in plots):
+            fail("report.html of the solutions shows a plot open: a passing test's plot is folded away")
 
     starter = grade(args.grader, os.path.join(work, "starter"), *only)
     if starter:
@@ -163,6 +199,10 @@ def main():
             print(f"starter {lab}: {score}/{top}")
             if score >= top:
                 fail(f"the unmodified starter of {lab} gets full marks")
+        with open(os.path.join(work, "starter", "report.html"), encoding="utf-8") as f:
+            plots = list(plots_by_test(f.read()))
+        if not any(shown and not passed for passed, shown, _ in plots):
+            fail("report.html of the starters shows no failing function test's plot open")
 
     for stray in mistakes.strays(args.root):
         fail(f"tests/mistakes/{stray}: a mistake is tests/mistakes/NN_lab/<name>.patch")
