@@ -297,17 +297,23 @@ const std::vector<Suspect<GpuCase>> kDisplacementSuspects = {
     {"moved inwards: p' = p + kn h n, out along the normal (the heights are above the surface).",
      [](const GpuCase& c) { return glm::vec3(displaced(c, -unitNormalOf(c), heightOf(c), displacementKnOf(c))); }},
 };
-const FunctionCheck kDisplacementCheck{
-    "displacedPosition",
-    [](const GpuCase& c) {
-        return asResult(oracle::displacedPosition(glm::dvec3(positionOf(c)), glm::dvec3(displacementNormalOf(c)),
-                                                  heightOf(c), displacementKnOf(c)));
-    },
-    [](const GpuCase& c) {
-        return "p = " + str(positionOf(c)) + ", normal = " + str(displacementNormalOf(c)) +
-               ", h = " + str(heightOf(c)) + ", kn = " + str(displacementKnOf(c));
-    },
-    "p' = p + kn h n, n = normalize(normal)."};
+// How far p' moved along n against kn h: the same, p' = p + kn h n.
+const FunctionCheck kDisplacementCheck = withPlot(
+    {"displacedPosition",
+     [](const GpuCase& c) {
+         return asResult(oracle::displacedPosition(glm::dvec3(positionOf(c)), glm::dvec3(displacementNormalOf(c)),
+                                                   heightOf(c), displacementKnOf(c)));
+     },
+     [](const GpuCase& c) {
+         return "p = " + str(positionOf(c)) + ", normal = " + str(displacementNormalOf(c)) + ", h = " + str(heightOf(c)) +
+                ", kn = " + str(displacementKnOf(c));
+     },
+     "p' = p + kn h n, n = normalize(normal)."},
+    {"kn h", "(p' − p) · n", "p' yours, n = normalize(normal); kn h when right", sameInEveryChannel([](const GpuCase& c) { return displacementKnOf(c) * heightOf(c); }),
+     [](const GpuCase& c, const glm::vec4& result, int) {
+         return float(glm::dot(glm::dvec3(glm::vec3(result)) - glm::dvec3(positionOf(c)), unitNormalOf(c)));
+     },
+     {kWholeResult}});
 
 const FunctionCheck kTangentNormalCheck{
     "tangentSpaceNormal", [](const GpuCase& c) { return asResult(oracle::tangentSpaceNormal(dOf(c))); },
@@ -407,7 +413,7 @@ GRADED_TEST(Lab07, HeightDifferencesMatchFormula, 5) {
     const FunctionCheck check = differenceCheck(exact.maps);
     std::string likely =
         likelyOf(asSuspects(differenceSuspects(exact.maps)), GlslSeen{exact.cases, onNearest, exact.maps}, check);
-    if (likely.empty() && matchesOracle(check, exact.cases, onNearest))
+    if (likely.empty() && agreesWithOracle(check, exact.cases, onNearest))
         likely =
             "heights read with texelFetch (or otherwise unfiltered), not texture(): right on GL_NEAREST maps, "
             "wrong on GL_LINEAR ones, so the map's own filtering (the lab's map is mipmapped) is lost. Read h(u, "
