@@ -8,6 +8,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
+# ccache when present (it is optional): a rebuild after a clean or in a second clone is quick.
+# The precompiled headers need its pch_defines and time_macros sloppiness to be cached.
+find_program(SANDBOX_CCACHE ccache)
+if(SANDBOX_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros ${SANDBOX_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_C_COMPILER_LAUNCHER})
+endif()
 
 # Every dependency is a Debian 12 package (scripts/install-deps installs them).
 find_package(PkgConfig REQUIRED)
