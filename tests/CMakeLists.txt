@@ -12,7 +12,7 @@ set(SANDBOX_HEADLESS_BACKENDS osmesa egl)
 # OpenEXR's flags give some of them.
 set(SANDBOX_TEST_PCH <gtest/gtest.h> <glm/glm.hpp> <glm/gtc/matrix_transform.hpp>
     <functional> <map> <sstream> <string> <vector>)
-add_library(sandbox_test_pch OBJECT "${CMAKE_CURRENT_SOURCE_DIR}/support/pch.cpp")
+add_library(sandbox_test_pch OBJECT "${CMAKE_CURRENT_SOURCE_DIR}/grading/test_pch.cpp")
 target_link_libraries(sandbox_test_pch PRIVATE GTest::gtest glm::glm)
 function(sandbox_fast_test_build target)
   target_compile_options(${target} PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O1 -g0> -pthread -Winvalid-pch)
