@@ -170,6 +170,12 @@ namespace {
 
 constexpr int kHideKey = GLFW_KEY_H, kSolutionKey = GLFW_KEY_Y, kCameraKey = GLFW_KEY_C;
 constexpr size_t kFrameTimeWindow = 60;  // the panel's frame time: the median of this many
+// SANDBOX_TIMINGS=1 leaves out the first frames (at most half of --frames): llvmpipe compiles
+// each new state's shader variant when it is first drawn. After them, frames take turns: one
+// is ended by glFinish before and after the panel (frame_ms, panel_ms), the next runs free, as
+// a student's does, for period_ms: llvmpipe draws at a flush, so glFinish moves work around.
+constexpr int kTimingWarmupFrames = 10;
+bool finishedFrame(int frame) { return frame % 2 == 0; }
 constexpr const char* kGraderProgram = "grader";  // built beside the labs (./sandbox check builds it)
 
 }  // namespace
@@ -275,16 +281,18 @@ void App::runWindow(Lab& lab, const std::vector<View>& views) {
         model.check = "check: ./sandbox check " + lab.name().substr(0, 2) + " (not of the files of --shaders)";
 
     std::deque<double> frameMs;  // loop periods, for the panel
-    std::vector<double> timedMs, panelMs, periodMs;  // SANDBOX_TIMINGS=1 (panel: finished)
+    std::vector<double> timedMs, panelMs, periodMs;  // SANDBOX_TIMINGS=1
     const bool timings = timingsWanted();
+    const int warmup = options_.frames > 0 ? std::min(kTimingWarmupFrames, options_.frames / 2) : kTimingWarmupFrames;
     std::cout << "view " << views[current].name << ": " << views[current].description << "\n";
     auto lastStart = Clock::now();
     while (!context_.shouldClose()) {
         const auto start = Clock::now();
+        const bool finished = timings && frame_ >= warmup && finishedFrame(frame_);
         frameMs.push_back(std::chrono::duration<double, std::milli>(start - lastStart).count());
         lastStart = start;
         if (frameMs.size() > kFrameTimeWindow) frameMs.pop_front();
-        if (timings && frame_ > 0) periodMs.push_back(frameMs.back());
+        if (timings && frame_ > warmup && !finishedFrame(frame_ - 1)) periodMs.push_back(frameMs.back());
         context_.pollEvents();
         reloadPrograms(false);
         applyChanges();
@@ -306,7 +314,7 @@ void App::runWindow(Lab& lab, const std::vector<View>& views) {
             screenshot = false;
         }
         if (panel) {
-            if (timings) glFinish();
+            if (finished) glFinish();
             const auto startPanel = Clock::now();
             Framebuffer::bindDefault(width_, height_);
             model.currentView = current;
@@ -320,19 +328,19 @@ void App::runWindow(Lab& lab, const std::vector<View>& views) {
             toggleSolution |= asked.toggleSolution;
             screenshot |= asked.screenshot;
             if (asked.reload) reloadPrograms(true);
-            if (timings) {
+            if (finished) {
                 glFinish();
                 panelMs.push_back(msSince(startPanel));
             }
         }
-        if (timings) {
+        if (finished) {
             glFinish();
             timedMs.push_back(msSince(startRender));
         }
         context_.swapBuffers();
         if (lastFrame) break;
     }
-    // period_ms: from one frame's start to the next, swap and events included (what fps is).
+    // period_ms: from a free frame's start to the next, swap and events included (what fps is).
     if (timings)
         std::cerr << "timing frame_ms " << median(timedMs) << "\ntiming panel_ms " << median(panelMs)
                   << "\ntiming period_ms " << median(periodMs) << "\n";
