@@ -3,6 +3,7 @@
 
     python3 bench/run_bench.py --build BUILD_DIR [--runs N]
     python3 bench/run_bench.py --build BUILD_DIR --class [--class-size N] [--class-size-all N]
+    python3 bench/run_bench.py --build BUILD_DIR --views [--labs 1,2] [--frames N] [--smoke]
 
 For each headless back-end it runs both programs with SANDBOX_TIMINGS=1 and no DISPLAY:
 the default headless run (512x512, 1 frame, 3 views; wall time measured here), then
@@ -12,6 +13,11 @@ channel difference between the two programs' PNGs. Exit 0 unless a program fails
 With --class, only ./sandbox grade-class on generated classes (bench/make_class.py): 100
 submissions of labs 01-04 (goal: the whole run in at most 10 minutes, -j 2) and 20 of labs
 01-08, each with the whole run and the median per submission.
+With --views, only the window: every view of every lab (or of --labs) at 1280x720 in a GLFW
+window on an Xvfb of its own, the reference solutions, the panel shown, --no-check; per view
+the median loop period (fps), render+panel and the panel alone (each ended by glFinish), and
+the panel's cost measured a second way, the period with the panel against --no-panel; the
+goals of issue 13 beside them. --smoke: one view, a few frames (the ctest bench.views_smoke).
 """
 import argparse
 import json
@@ -354,10 +360,126 @@ def bench_class(build, env, scratch, size, labs, goal):
     print(f"  grader failures: {len(failed)}" + "".join(f"\n    {f}" for f in failed))
 
 
+# Issue 13: every view at 1280x720 in the window with the panel shown at >= 60 fps (08's PCSS
+# view soft at >= 30), the panel adding at most 1 ms.
+WINDOW_SIZE = "1280x720"
+WINDOW_SCREEN = "1920x1080x24"  # the Xvfb screen: larger than the window
+WINDOW_FRAMES = 120  # the first ones (llvmpipe compiling state variants) are not timed: app.cpp
+FPS_GOAL, FPS_GOAL_BY_VIEW = 60.0, {("08_shadow_mapping", "soft"): 30.0}
+PANEL_GOAL_MS = 1.0
+SMOKE_FRAMES = 8  # half warm-up (app.cpp), then one finished and one free frame at least
+WINDOW_TIMINGS = ("period_ms", "frame_ms", "panel_ms")
+
+
+def lab_programs(build, labs):
+    """[(lab, program)] of BUILD/bin in lecture order; labs: None (all) or numbers ("1", "08")."""
+    wanted = None if labs is None else {int(n) for n in labs.split(",") if n.strip()}
+    found = []
+    for name in sorted(os.listdir(os.path.join(build, "bin"))):
+        if re.fullmatch(r"\d\d_\w+", name) and (wanted is None or int(name[:2]) in wanted):
+            found.append((name, os.path.join(build, "bin", name)))
+    return found
+
+
+def window_timings(program, view, frames, panel, env, scratch):
+    command = [program, "--gl", "glfw", "--solution", "--no-check", "--view", view, "--size", WINDOW_SIZE,
+               "--frames", str(frames), "--out", os.path.join(scratch, "view.png")]
+    if not panel:
+        command.append("--no-panel")
+    _, timings, _ = run_once(command, env)
+    missing = [t for t in WINDOW_TIMINGS if t not in timings]
+    if missing:
+        raise RunFailed(f"{' '.join(command)} printed no {', '.join(missing)} (not in a window?)")
+    return timings
+
+
+def bench_window_views(build, labs, frames, runs, env, scratch):
+    """[row] per view: medians over the runs of each timing with the panel, and of the period
+    without it; runs with and without the panel take turns."""
+    rows = []
+    for lab, program in lab_programs(build, labs):
+        for view in lab_views(program):
+            shown, hidden = [], []
+            for _ in range(runs):
+                shown.append(window_timings(program, view, frames, True, env, scratch))
+                hidden.append(window_timings(program, view, frames, False, env, scratch))
+            row = {"lab": lab, "view": view}
+            for name in WINDOW_TIMINGS:
+                row[name] = median([t[name] for t in shown])
+            row["period_no_panel_ms"] = median([t["period_ms"] for t in hidden])
+            rows.append(row)
+            print_window_row(row, flush=True)
+    return rows
+
+
+WINDOW_HEADER = (f"{'lab':22} {'view':16} {'period':>7} {'fps':>6} {'render+':>8} {'panel':>6} "
+                 f"{'period':>7} {'panel':>6}  goal")
+WINDOW_HEADER_2 = (f"{'':22} {'':16} {'ms':>7} {'':>6} {'panel ms':>8} {'ms':>6} "
+                   f"{'no-pnl':>7} {'cost':>6}")
+
+
+def print_window_row(row, flush=False):
+    fps = 1000.0 / row["period_ms"] if row["period_ms"] > 0 else float("inf")
+    goal = FPS_GOAL_BY_VIEW.get((row["lab"], row["view"]), FPS_GOAL)
+    cost = row["period_ms"] - row["period_no_panel_ms"]
+    verdicts = [f">= {goal:.0f} fps " + ("met" if fps >= goal else "MISSED")]
+    if max(cost, row["panel_ms"]) > PANEL_GOAL_MS:
+        verdicts.append(f"panel > {PANEL_GOAL_MS:.0f} ms")
+    print(f"{row['lab']:22} {row['view']:16} {row['period_ms']:7.2f} {fps:6.1f} {row['frame_ms']:8.2f} "
+          f"{row['panel_ms']:6.2f} {row['period_no_panel_ms']:7.2f} {cost:6.2f}  {'; '.join(verdicts)}", flush=flush)
+
+
+def main_views(args, build):
+    here = os.path.dirname(os.path.abspath(__file__))
+    sys.path.insert(0, os.path.join(os.path.dirname(here), "tests", "window"))
+    from xvfb import start_xvfb, stop_xvfb
+    programs = lab_programs(build, args.labs)
+    if not programs:
+        print(f"run_bench: no lab programs in {build}/bin" + (f" for --labs {args.labs}" if args.labs else ""),
+              file=sys.stderr)
+        return 1
+    frames = SMOKE_FRAMES if args.smoke else args.frames
+    runs = args.runs or 1
+    print(f"every view in a {WINDOW_SIZE} window (Xvfb), reference solutions, panel shown, --no-check; "
+          f"{frames} frames, medians of {runs} run(s)")
+    print("period: the loop's median period, swap included (fps = 1000/period); render+panel and panel: "
+          "ended by glFinish;\npanel cost: period - period with --no-panel (llvmpipe defers drawing to a "
+          "flush, so glFinish may overstate it)")
+    print("load average at start: %.2f %.2f %.2f (on %d CPUs)" % (os.getloadavg() + (os.cpu_count() or 0,)))
+    server = start_xvfb(WINDOW_SCREEN)
+    try:
+        env = dict(os.environ, SANDBOX_TIMINGS="1")
+        env.pop("WAYLAND_DISPLAY", None)
+        with tempfile.TemporaryDirectory(prefix="sandbox-bench-views-") as scratch:
+            print(WINDOW_HEADER + "\n" + WINDOW_HEADER_2 + "\n" + "-" * len(WINDOW_HEADER))
+            if args.smoke:
+                lab, program = programs[0]
+                rows = []
+                for view in lab_views(program)[:1]:
+                    row = {"lab": lab, "view": view, **window_timings(program, view, frames, True, env, scratch)}
+                    row["period_no_panel_ms"] = window_timings(program, view, frames, False, env, scratch)["period_ms"]
+                    print_window_row(row)
+                    rows.append(row)
+            else:
+                rows = bench_window_views(build, args.labs, frames, runs, env, scratch)
+    except RunFailed as error:
+        print(f"run_bench: {error}", file=sys.stderr)
+        return 1
+    finally:
+        stop_xvfb(server)
+    met = sum(1000.0 / r["period_ms"] >= FPS_GOAL_BY_VIEW.get((r["lab"], r["view"]), FPS_GOAL) for r in rows)
+    print(f"\n{met} of {len(rows)} views meet their fps goal")
+    print("load average at the end: %.2f %.2f %.2f" % os.getloadavg())
+    if args.json:
+        with open(args.json, "w", encoding="utf-8") as f:
+            json.dump(rows, f, indent=1)
+    return 0
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", required=True, help="the CMake build folder")
-    parser.add_argument("--runs", type=int, default=9, help="measured runs per case (default 9)")
+    parser.add_argument("--runs", type=int, help="measured runs per case (default 9; with --views 1)")
     parser.add_argument("--baseline-grader", help="an older build's bin/grader to time grading against")
     parser.add_argument("--class", dest="klass", action="store_true",
                         help=f"only grade-class: {CLASS_SIZE} generated submissions of labs {CLASS_LABS}, then "
@@ -367,11 +489,23 @@ def main():
                         help="submissions of labs 01-08 (0: none)")
     parser.add_argument("--class-keep", help="grade the classes in this new folder and keep it (class.html, "
                                              "grades.csv), instead of a temporary one")
+    parser.add_argument("--views", action="store_true",
+                        help=f"only the window: every view at {WINDOW_SIZE}, the panel shown and hidden")
+    parser.add_argument("--labs", help="with --views: these labs only, by number (1,2)")
+    parser.add_argument("--frames", type=int, default=WINDOW_FRAMES,
+                        help=f"with --views: frames per run (default {WINDOW_FRAMES})")
+    parser.add_argument("--smoke", action="store_true", help="with --views: one view, a few frames")
+    parser.add_argument("--json", help="with --views: also write the rows to this file")
     args = parser.parse_args()
-    if args.runs < 1:
+    if args.runs is not None and args.runs < 1:
         parser.error("--runs must be at least 1")
+    if args.frames < 2:
+        parser.error("--frames must be at least 2")
 
     build = os.path.abspath(args.build)
+    if args.views:
+        return main_views(args, build)
+    args.runs = args.runs or 9
     if args.klass:
         return main_class(args, build, {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")})
     # The lab programs live in BUILD/bin (cmake/Lab.cmake); BUILD/labs/00_hello in older trees.

@@ -136,6 +136,14 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/window")
   set_tests_properties(cli.window_panel PROPERTIES TIMEOUT 600)
 endif()
 
+# ./sandbox bench --views in its smoke mode (one view, a few frames, its own Xvfb): the window
+# benchmark runs and prints its table. What it measures is never asserted.
+if(EXISTS "${CMAKE_SOURCE_DIR}/bench/run_bench.py")
+  add_test(NAME bench.views_smoke
+           COMMAND /usr/bin/python3 "${CMAKE_SOURCE_DIR}/bench/run_bench.py" --build "${CMAKE_BINARY_DIR}" --views --smoke)
+  set_tests_properties(bench.views_smoke PROPERTIES TIMEOUT 120)
+endif()
+
 # The grader's own proof that it can fail (solutions full marks, starters less, every
 # mistake in tests/mistakes/ caught by name), under each headless back-end. Debian's python3
 # has python3-jsonschema.

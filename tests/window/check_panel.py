@@ -21,6 +21,8 @@ import sys
 import tempfile
 import time
 
+from xvfb import start_xvfb, stop_xvfb
+
 BIN, ROOT = sys.argv[1], sys.argv[2]
 LAB = "01_diffuse"
 W, H = 480, 360
@@ -29,8 +31,6 @@ CHANNEL_TOLERANCE = 24   # 8-bit levels
 SAME_FRACTION = 0.005    # "the same": at most this share of pixels differ
 DIFFERENT_FRACTION = 0.05
 CHECK_TIMEOUT_S = 120  # the lab's public check, run by the window in the background
-XVFB_ATTEMPTS = 3
-XVFB_READY_S = 10
 SETTLE_S = 1.5           # frames to render after a change (llvmpipe, a shared machine)
 START_TIMEOUT_S = 60
 
@@ -147,42 +147,12 @@ def rewrite(path, text):
     os.utime(path, (later, later))
 
 
-def start_xvfb():
-    """Starts Xvfb on a free display and waits until it answers; returns the process after
-    setting DISPLAY. A server that does not answer (it lost its display number to another
-    starting at the same moment) is replaced, XVFB_ATTEMPTS times in all."""
-    for _ in range(XVFB_ATTEMPTS):
-        server = launch_xvfb()
-        deadline = time.time() + XVFB_READY_S
-        while time.time() < deadline and server.poll() is None:
-            if subprocess.run(["xdotool", "getdisplaygeometry"], capture_output=True).returncode == 0:
-                return server
-            time.sleep(0.2)
-        server.terminate()
-        server.wait()
-    raise RuntimeError("Xvfb started but did not answer on DISPLAY=" + os.environ.get("DISPLAY", ""))
-
-
-def launch_xvfb():
-    read, write = os.pipe()
-    server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "1024x768x24", "-nolisten", "tcp"],
-                              pass_fds=[write], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    os.close(write)
-    with os.fdopen(read) as f:
-        number = f.readline().strip()
-    if not number:
-        raise RuntimeError("Xvfb did not start")
-    os.environ["DISPLAY"] = ":" + number
-    return server
-
-
 def main():
     xvfb = start_xvfb()
     try:
         return run_checks()
     finally:
-        xvfb.terminate()
-        xvfb.wait()
+        stop_xvfb(xvfb)
 
 
 def run_checks():
