@@ -170,6 +170,8 @@ namespace {
 
 constexpr int kHideKey = GLFW_KEY_H, kSolutionKey = GLFW_KEY_Y, kCameraKey = GLFW_KEY_C;
 constexpr size_t kFrameTimeWindow = 60;  // the panel's frame time: the median of this many
+// How often the panel's frame time changes: readable, and each change redraws the panel.
+constexpr double kFrameTimeRefreshMs = 500.0;
 // SANDBOX_TIMINGS=1 leaves out the first frames (at most half of --frames): llvmpipe compiles
 // each new state's shader variant when it is first drawn. After them, frames take turns: one
 // is ended by glFinish before and after the panel (frame_ms, panel_ms), the next runs free, as
@@ -285,7 +287,7 @@ void App::runWindow(Lab& lab, const std::vector<View>& views) {
     const bool timings = timingsWanted();
     const int warmup = options_.frames > 0 ? std::min(kTimingWarmupFrames, options_.frames / 2) : kTimingWarmupFrames;
     std::cout << "view " << views[current].name << ": " << views[current].description << "\n";
-    auto lastStart = Clock::now();
+    auto lastStart = Clock::now(), frameTimeShown = lastStart;
     while (!context_.shouldClose()) {
         const auto start = Clock::now();
         const bool finished = timings && frame_ >= warmup && finishedFrame(frame_);
@@ -319,7 +321,10 @@ void App::runWindow(Lab& lab, const std::vector<View>& views) {
             Framebuffer::bindDefault(width_, height_);
             model.currentView = current;
             model.solution = options_.solution;
-            model.frameMs = median({frameMs.begin(), frameMs.end()});
+            if (msSince(frameTimeShown) >= kFrameTimeRefreshMs) {
+                model.frameMs = median({frameMs.begin(), frameMs.end()});
+                frameTimeShown = Clock::now();
+            }
             model.errors = shaderErrors();
             const PanelRequests asked = panel->draw(model, params_);
             if (!asked.changedParams.empty()) paramsChanged = true;

@@ -6,6 +6,7 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -13,6 +14,8 @@
 
 #include "context/context.h"
 #include "core/paths.h"
+#include "framebuffer/framebuffer.h"
+#include "gl/gl.h"
 
 namespace sandbox {
 namespace {
@@ -20,7 +23,8 @@ namespace {
 constexpr const char* kGlslVersion = "#version 330 core";
 constexpr const char* kCjkFont = "/usr/share/fonts/truetype/wqy/wqy-microhei.ttc";
 constexpr float kCjkFontPixels = 13.0f;  // ImGui's default font's size
-constexpr float kBackgroundAlpha = 0.85f;
+constexpr float kBackgroundAlpha = 0.85f;  // the error overlay's
+constexpr float kPanelAlpha = 1.0f;        // opaque: the panel is copied from its cache, not blended
 constexpr float kItemWidth = 170.0f;
 constexpr float kMargin = 8.0f;
 constexpr int kDragStepsPerRange = 200;  // a vec3 drag moves its range in this many pixels
@@ -92,24 +96,120 @@ PanelRequests Panel::draw(const PanelModel& model, Params& params) {
     ImGui::NewFrame();
     PanelRequests requests;
     widgetRects_.str("");
+    panelList_ = nullptr;
     if (visible_) drawPanel(model, params, requests);
     if (visible_ && ++visibleFrames_ == kLayoutSettledFrames) {
         if (const char* path = std::getenv("SANDBOX_PANEL_WIDGETS"); path && *path) std::ofstream(path) << widgetRects_.str();
     }
     drawErrors(model);
     ImGui::Render();
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    render(*ImGui::GetDrawData());
     return requests;
+}
+
+namespace {
+
+// ImGui's draw data with only `lists` of `all`, drawn into the bound framebuffer.
+void renderLists(const ImDrawData& all, std::vector<ImDrawList*> lists) {
+    if (lists.empty()) return;
+    ImDrawData part = all;
+    part.CmdLists = lists.data();
+    part.CmdListsCount = int(lists.size());
+    part.TotalVtxCount = part.TotalIdxCount = 0;
+    for (const ImDrawList* list : lists) {
+        part.TotalVtxCount += list->VtxBuffer.Size;
+        part.TotalIdxCount += list->IdxBuffer.Size;
+    }
+    ImGui_ImplOpenGL3_RenderDrawData(&part);
+}
+
+template <typename T>
+void appendBytes(std::string& to, const ImVector<T>& v) {
+    to.append(reinterpret_cast<const char*>(v.Data), size_t(v.Size) * sizeof(T));
+}
+
+// Everything a list draws: equal signatures draw the same pixels.
+std::string signature(const ImDrawList& list) {
+    std::string bytes;
+    appendBytes(bytes, list.VtxBuffer);
+    appendBytes(bytes, list.IdxBuffer);
+    for (const ImDrawCmd& cmd : list.CmdBuffer) {
+        const ImTextureID texture = cmd.GetTexID();
+        bytes.append(reinterpret_cast<const char*>(&cmd.ClipRect), sizeof(cmd.ClipRect));
+        bytes.append(reinterpret_cast<const char*>(&texture), sizeof(texture));
+        for (unsigned int n : {cmd.VtxOffset, cmd.IdxOffset, cmd.ElemCount})
+            bytes.append(reinterpret_cast<const char*>(&n), sizeof(n));
+    }
+    return bytes;
+}
+
+}  // namespace
+
+// Back to front: the lists below the panel's window, the panel's, those above (popups,
+// tooltips, the error overlay). llvmpipe draws ImGui's many small blended triangles slowly
+// (about 2 ms a frame for the panel at 1280x720), so the panel's window is drawn into a
+// texture only when its draw list changes, and copied onto the screen every frame (about
+// 0.5 ms): opaque, since a blended copy would cost as much again.
+void Panel::render(const ImDrawData& all) {
+    std::vector<ImDrawList*> run;
+    for (int i = 0; i < all.CmdListsCount; ++i) {
+        if (all.CmdLists[i] != panelList_) {
+            run.push_back(all.CmdLists[i]);
+            continue;
+        }
+        renderLists(all, run);
+        run.clear();
+        renderPanelFromCache(all);
+    }
+    renderLists(all, run);
+}
+
+void Panel::renderPanelFromCache(const ImDrawData& all) {
+    const int width = int(all.DisplaySize.x * all.FramebufferScale.x);
+    const int height = int(all.DisplaySize.y * all.FramebufferScale.y);
+    if (width <= 0 || height <= 0) return;
+    GLint target = 0, viewport[4];
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    if (!cache_ || cache_->width() != width || cache_->height() != height) {
+        cache_ = std::make_unique<Framebuffer>(width, height, ColorFormat::RGBA8, DepthAttachment::None);
+        cachedSignature_.clear();
+    }
+    std::string drawn = signature(*panelList_);
+    if (drawn != cachedSignature_) {
+        cache_->bind();
+        // Under the window's translucent border: its opaque background, as over the scene.
+        const ImVec4 background = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+        const GLfloat opaque[4] = {background.x, background.y, background.z, 1.0f};
+        glClearBufferfv(GL_COLOR, 0, opaque);
+        renderLists(all, {panelList_});
+        cachedSignature_ = std::move(drawn);
+    }
+    // The panel's rectangle in framebuffer pixels, GL's rows bottom-up.
+    const ImVec2 scale = all.FramebufferScale;
+    const int x0 = std::max(0, int(panelRect_.x0 * scale.x)), x1 = std::min(width, int(panelRect_.x1 * scale.x));
+    const int y0 = std::max(0, height - int(panelRect_.y1 * scale.y)), y1 = std::min(height, height - int(panelRect_.y0 * scale.y));
+    const GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);  // a blit is scissored
+    glDisable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, cache_->id());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target));
+    glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    if (scissor) glEnable(GL_SCISSOR_TEST);
 }
 
 void Panel::drawPanel(const PanelModel& model, Params& params, PanelRequests& requests) {
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetNextWindowPos(ImVec2(kX, kY), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(kWidth, io.DisplaySize.y - kY), ImGuiCond_Always);
-    ImGui::SetNextWindowBgAlpha(kBackgroundAlpha);
+    ImGui::SetNextWindowBgAlpha(kPanelAlpha);
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings;
     ImGui::Begin(("Lab " + model.lab + "###panel").c_str(), nullptr, flags);
+    panelList_ = ImGui::GetWindowDrawList();
+    const ImVec2 at = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    panelRect_ = {at.x, at.y, at.x + size.x, at.y + size.y};
     ImGui::PushItemWidth(kItemWidth);
 
     ImGui::TextWrapped("%s", model.summary.c_str());

@@ -6,15 +6,20 @@
 // make one, and the App reads the screen before the panel is drawn, so no saved or graded
 // picture contains it.
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "app/params.h"
 
+struct ImDrawData;
+struct ImDrawList;
+
 namespace sandbox {
 
 class Context;
+class Framebuffer;
 
 // What the panel shows.
 struct PanelModel {
@@ -56,7 +61,8 @@ public:
     Panel& operator=(const Panel&) = delete;
 
     // One frame: builds the panel (when visible) and the error overlay, changing `params` as
-    // the user asks, and draws them into the bound default framebuffer.
+    // the user asks, and draws them into the bound default framebuffer. The panel is drawn
+    // again only when what it shows changes, and copied from that picture in between.
     PanelRequests draw(const PanelModel& model, Params& params);
 
     bool visible() const { return visible_; }
@@ -69,12 +75,21 @@ private:
     void drawPanel(const PanelModel& model, Params& params, PanelRequests& requests);
     void drawErrors(const PanelModel& model);
     void drawParam(const std::string& name, Params& params, PanelRequests& requests);
+    void render(const ImDrawData& all);
+    void renderPanelFromCache(const ImDrawData& all);
 
     bool visible_;
     // Text fields' contents while edited (Enter sets the value), by parameter name.
     std::map<std::string, std::string> textBuffers_;
     std::ostringstream widgetRects_;  // this frame's parameter widgets (SANDBOX_PANEL_WIDGETS)
     int visibleFrames_ = 0;
+    // The panel's window as last drawn, copied onto the screen each frame (panel.cpp render).
+    ImDrawList* panelList_ = nullptr;  // this frame's, while the panel is shown
+    struct Rect {
+        float x0, y0, x1, y1;  // ImGui's display pixels, y down
+    } panelRect_{};
+    std::unique_ptr<Framebuffer> cache_;
+    std::string cachedSignature_;  // what cache_ holds (signature() in panel.cpp)
 };
 
 }  // namespace sandbox
