@@ -6,24 +6,32 @@
 
 namespace sandbox::scene {
 namespace {
-template <typename Shape>
-void drawShape(const LitDraw& draw, const Shape& shape) {
+void useLit(const LitDraw& draw) {
     draw.program.use();
     setCamera(draw.program, draw.camera, draw.aspect);
     setLighting(draw.program, draw.lighting);
-    draw.meshes.draw(draw.program, shape);
+}
+void drawSphere(const Program& program, const ShapeMeshes& meshes, const OrbitCamera& camera, float aspect,
+                const Sphere& sphere) {
+    meshes.draw(program, sphere, camera.view(), fittedProjection(camera.lens(), aspect));
 }
 }  // namespace
 
-void drawLit(const LitDraw& draw, const Sphere& sphere) { drawShape(draw, sphere); }
-void drawLit(const LitDraw& draw, const Quad& quad) { drawShape(draw, quad); }
+void drawLit(const LitDraw& draw, const Sphere& sphere) {
+    useLit(draw);
+    drawSphere(draw.program, draw.meshes, draw.camera, draw.aspect, sphere);
+}
+void drawLit(const LitDraw& draw, const Quad& quad) {
+    useLit(draw);
+    draw.meshes.draw(draw.program, quad);
+}
 
 void drawUnlit(const Program& program, const ShapeMeshes& meshes, const OrbitCamera& camera, float aspect,
                const glm::vec3& colour, const Sphere& sphere) {
     program.use();
     setCamera(program, camera, aspect);
     program.set(uniform::kColour, colour);
-    meshes.draw(program, sphere);
+    drawSphere(program, meshes, camera, aspect, sphere);
 }
 
 }  // namespace sandbox::scene

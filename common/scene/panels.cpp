@@ -29,13 +29,16 @@ void setFittedViewport(const Panel& panel, float aspect) {
 
 void forEachPanel(const PanelLayout& layout, int screenWidth, int screenHeight, const glm::vec3& clear,
                   const std::function<void(int index, const Panel& panel)>& draw) {
-    glEnable(GL_SCISSOR_TEST);
+    // The panels tile the screen: one clear of it all (llvmpipe clears a whole target by
+    // filling memory, a scissored part by drawing a rectangle over it).
+    glDisable(GL_SCISSOR_TEST);
     glClearColor(clear.r, clear.g, clear.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_SCISSOR_TEST);
     for (int i = 0; i < layout.count(); ++i) {
         const Panel p = panelAt(layout, screenWidth, screenHeight, i);
         glViewport(p.x, p.y, p.width, p.height);
         glScissor(p.x, p.y, p.width, p.height);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         draw(i, p);
     }
     glDisable(GL_SCISSOR_TEST);

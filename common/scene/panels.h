@@ -32,9 +32,10 @@ Panel panelAt(const PanelLayout& layout, int screenWidth, int screenHeight, int 
 // a picture shown at its own aspect (a texture, a cube cross) inside any panel.
 void setFittedViewport(const Panel& panel, float aspect);
 
-// For each panel in index order: sets the viewport and the scissor to it, clears it (colour
-// `clear` and depth), and calls draw(index, panel). Afterwards the viewport is the whole
-// screen again and the scissor test is off.
+// Clears the bound framebuffer (colour `clear` and depth: the panels tile the screen), then
+// for each panel in index order sets the viewport and the scissor to it and calls
+// draw(index, panel). Afterwards the viewport is the whole screen again and the scissor test
+// is off.
 void forEachPanel(const PanelLayout& layout, int screenWidth, int screenHeight, const glm::vec3& clear,
                   const std::function<void(int index, const Panel& panel)>& draw);
 

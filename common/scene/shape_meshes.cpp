@@ -6,7 +6,6 @@
 
 namespace sandbox::scene {
 namespace {
-constexpr float kUnitRadius = 1.0f;
 constexpr float kUnitSide = 1.0f;
 constexpr int kQuadDivisions = 1;  // lighting is per fragment: a flat quad needs no more
 }  // namespace
@@ -16,13 +15,12 @@ void setModel(const Program& program, const glm::mat4& model) {
     setIfUsed(program, uniform::kNormalMatrix, normalMatrix(model));
 }
 
-ShapeMeshes::ShapeMeshes()
-    : unitSphere_(makeUVSphere(kUnitRadius, kSphereSegments, kSphereRings)),
-      unitQuad_(makePlane(kUnitSide, kUnitSide, kQuadDivisions, kQuadDivisions)) {}
+ShapeMeshes::ShapeMeshes() : unitQuad_(makePlane(kUnitSide, kUnitSide, kQuadDivisions, kQuadDivisions)) {}
 
-void ShapeMeshes::draw(const Program& program, const Sphere& sphere) const {
+void ShapeMeshes::draw(const Program& program, const Sphere& sphere, const glm::mat4& view,
+                       const glm::mat4& projection) const {
     setModel(program, sphere.model());
-    unitSphere_.draw();
+    drawClosed(unitSpheres_.forRadius(onScreenRadius(sphere.centre, sphere.radius, view, projection, viewportHeight())));
 }
 
 void ShapeMeshes::draw(const Program& program, const Quad& quad) const {

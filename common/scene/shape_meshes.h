@@ -3,6 +3,7 @@
 // normal matrix (uModel, uNormalMatrix of shaders/common/world.vert) and draws.
 #include "geometry/gpu_mesh.h"
 #include "scene/shapes.h"
+#include "scene/tessellation.h"
 
 namespace sandbox {
 class Program;
@@ -16,14 +17,16 @@ void setModel(const Program& program, const glm::mat4& model);
 
 class ShapeMeshes {
 public:
-    ShapeMeshes();  // uploads a unit sphere and a unit quad; needs a current GL context
+    ShapeMeshes();  // uploads a unit quad; needs a current GL context
 
-    void draw(const Program& program, const Sphere& sphere) const;
+    // The sphere tessellated for its size in the current viewport, seen through view and
+    // projection (those of the draw: scene/camera_uniforms.h).
+    void draw(const Program& program, const Sphere& sphere, const glm::mat4& view, const glm::mat4& projection) const;
     void draw(const Program& program, const Quad& quad) const;
 
 private:
-    GpuMesh unitSphere_;  // radius 1 at the origin
-    GpuMesh unitQuad_;    // 1 x 1 in y = 0, facing +y
+    SphereLevels unitSpheres_{kSphereSegments};  // radius 1 at the origin
+    GpuMesh unitQuad_;                           // 1 x 1 in y = 0, facing +y
 };
 
 }  // namespace sandbox::scene

@@ -6,11 +6,10 @@
 
 namespace sandbox::scene {
 
-// How finely spheres are tessellated (geometry::makeUVSphere). Fine enough that the drawn
-// sphere and the analytic one differ by less than 0.1 % of the radius, so probes away from
-// the silhouette see the analytic normal.
-inline constexpr int kSphereSegments = 128;  // around world +y
-inline constexpr int kSphereRings = 64;      // pole to pole
+// The finest tessellation of a sphere (geometry::makeUVSphere): segments around world +y,
+// rings pole to pole half as many. A sphere small on the screen gets fewer
+// (scene/tessellation.h); this many keeps the drawn sphere within 0.1 % of its radius.
+inline constexpr int kSphereSegments = 128;
 
 struct Sphere {
     glm::vec3 centre;  // world space

@@ -1,0 +1,54 @@
+#include "scene/tessellation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/gtc/constants.hpp>
+
+#include "geometry/mesh.h"
+#include "gl/gl.h"
+
+namespace sandbox::scene {
+
+float onScreenRadius(const glm::vec3& centre, float radius, const glm::mat4& view, const glm::mat4& projection,
+                     int viewportHeight) {
+    const float distance = glm::length(glm::vec3(view * glm::vec4(centre, 1.0f)));
+    if (distance <= radius) return std::numeric_limits<float>::infinity();
+    // projection[1][1] = 1 / tan(fovY / 2); the sphere's half-angle has tan r / sqrt(d^2 - r^2).
+    const float tanHalfAngle = radius / std::sqrt(distance * distance - radius * radius);
+    return 0.5f * float(viewportHeight) * projection[1][1] * tanHalfAngle;
+}
+
+int viewportHeight() {
+    GLint viewport[4];
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    return viewport[3];
+}
+
+int sphereSegmentsFor(float radiusPixels, int maxSegments) {
+    // 1 - cos(pi / n) <= e  <=>  n >= pi / acos(1 - e)
+    const float sagitta = std::isnan(radiusPixels) ? kSurfaceErrorFraction
+                                                    : std::min(kSurfaceErrorFraction, kOutlineErrorPixels / radiusPixels);
+    const float needed = glm::pi<float>() / std::acos(1.0f - sagitta);
+    if (!(needed < float(maxSegments))) return maxSegments;  // infinity too
+    const int stepped = int(std::ceil(needed / kSphereSegmentStep)) * kSphereSegmentStep;
+    return std::min(stepped, maxSegments);
+}
+
+void drawClosed(const GpuMesh& mesh) {
+    const GLboolean culling = glIsEnabled(GL_CULL_FACE);
+    glEnable(GL_CULL_FACE);
+    mesh.draw();
+    if (!culling) glDisable(GL_CULL_FACE);
+}
+
+const GpuMesh& SphereLevels::forRadius(float radiusPixels) const {
+    const int segments = sphereSegmentsFor(radiusPixels, maxSegments_);
+    auto found = bySegments_.find(segments);
+    if (found == bySegments_.end())
+        found = bySegments_.emplace(segments, GpuMesh(makeUVSphere(1.0f, segments, segments / 2))).first;
+    return found->second;
+}
+
+}  // namespace sandbox::scene

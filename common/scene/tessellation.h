@@ -1,0 +1,55 @@
+#pragma once
+// Tessellation by need. On llvmpipe a lit frame's cost is mostly its triangles: each one is
+// set up, binned and shaded in blocks of 4x4 pixels, so a 128-segment sphere a hundred pixels
+// across costs several times a 48-segment one that looks the same. A sphere gets the fewest
+// segments whose outline stays within kOutlineErrorPixels of the true circle at the size it
+// is drawn in the current viewport, and whose surface stays within kSurfaceErrorFraction of
+// its radius at any size: the grader's probes compare shading (which follows the
+// interpolated normal, so the surface's shape) with the analytic sphere's. A lab's reference
+// and a student's render go through the same code at the same size, so graded images still
+// compare like with like.
+#include <map>
+
+#include <glm/glm.hpp>
+
+#include "geometry/gpu_mesh.h"
+
+namespace sandbox::scene {
+
+inline constexpr float kOutlineErrorPixels = 0.5f;      // below what a pixel's rounding shows
+inline constexpr float kSurfaceErrorFraction = 0.0025f;  // 48 segments
+inline constexpr int kSphereSegmentStep = 8;            // few distinct meshes
+
+// The radius in pixels of a world-space sphere seen through view and projection into a
+// viewport viewportHeight pixels high (its angular size, as if straight ahead); +infinity when
+// the eye is inside it.
+float onScreenRadius(const glm::vec3& centre, float radius, const glm::mat4& view, const glm::mat4& projection,
+                     int viewportHeight);
+
+// The height of the current GL viewport, in pixels.
+int viewportHeight();
+
+// Segments around a UV sphere (rings from pole to pole: half as many, the same angular step)
+// drawn radiusPixels wide: the fewest, in steps of kSphereSegmentStep, whose sagitta
+// 1 - cos(pi / segments) is at most kSurfaceErrorFraction and, times radiusPixels, at most
+// kOutlineErrorPixels; at most maxSegments.
+int sphereSegmentsFor(float radiusPixels, int maxSegments);
+
+// Draws a closed mesh (counter-clockwise outside) with its back faces culled: they are hidden
+// anyway, but llvmpipe would set up each one, and shade those drawn before the front faces
+// that cover them. The cull state is left as it was.
+void drawClosed(const GpuMesh& mesh);
+
+// Unit spheres (makeUVSphere, radius 1 at the origin), one per tessellation that
+// sphereSegmentsFor gives, each uploaded when first drawn.
+class SphereLevels {
+public:
+    explicit SphereLevels(int maxSegments) : maxSegments_(maxSegments) {}
+    const GpuMesh& forRadius(float radiusPixels) const;
+
+private:
+    int maxSegments_;
+    mutable std::map<int, GpuMesh> bySegments_;
+};
+
+}  // namespace sandbox::scene
