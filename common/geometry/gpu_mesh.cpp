@@ -38,6 +38,7 @@ GpuMesh::GpuMesh(const MeshData& mesh) {
     }
     indexCount_ = mesh.indices.size();
     vertexCount_ = mesh.vertexCount();
+    closed_ = mesh.closed;
 
     glGenVertexArrays(1, &vertexArray_);
     glGenBuffers(1, &vertexBuffer_);
@@ -75,6 +76,7 @@ GpuMesh& GpuMesh::operator=(GpuMesh&& other) noexcept {
         indexBuffer_ = std::exchange(other.indexBuffer_, 0);
         indexCount_ = std::exchange(other.indexCount_, 0);
         vertexCount_ = std::exchange(other.vertexCount_, 0);
+        closed_ = std::exchange(other.closed_, false);
     }
     return *this;
 }
@@ -102,9 +104,12 @@ void GpuMesh::drawLines() const { drawVertices(GL_LINES); }
 
 void GpuMesh::draw() const {
     if (indexCount_ == 0) return;  // nothing to draw; VAO 0 would be an error in the core profile
+    const bool culling = glIsEnabled(GL_CULL_FACE);
+    if (closed_) glEnable(GL_CULL_FACE);
     glBindVertexArray(vertexArray_);
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(indexCount_), GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);
+    if (closed_ && !culling) glDisable(GL_CULL_FACE);
 }
 
 ScreenTriangle::ScreenTriangle() { glGenVertexArrays(1, &vertexArray_); }

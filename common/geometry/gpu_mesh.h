@@ -23,7 +23,9 @@ public:
     GpuMesh(const GpuMesh&) = delete;
     GpuMesh& operator=(const GpuMesh&) = delete;
 
-    // Draws the triangles with whatever program is in use.
+    // Draws the triangles with whatever program is in use; a closed mesh's back faces culled
+    // (llvmpipe would set up each one, and shade those drawn before the front faces that
+    // cover them), the cull state left as it was.
     void draw() const;
     // Draws every vertex as one point, the indices unused (e.g. one point per texel).
     void drawPoints() const;
@@ -40,6 +42,7 @@ private:
     GLuint indexBuffer_ = 0;
     size_t indexCount_ = 0;
     size_t vertexCount_ = 0;
+    bool closed_ = false;  // MeshData::closed
 };
 
 // One triangle that covers the whole viewport, its corners made by the vertex shader from

@@ -216,12 +216,14 @@ MeshData makeUVSphere(float radius, int segments, int rings) {
     requireAtLeast("makeUVSphere", "segments", segments, kMinAroundSegments);
     requireAtLeast("makeUVSphere", "rings", rings, kMinSphereRings);
     requireIndexable("makeUVSphere", (uint64_t(segments) + 1) * (uint64_t(rings) - 1) + 2 * uint64_t(segments));
-    return makeGrid(segments, rings, Poles::Both, [radius](float u, float v) {
+    MeshData mesh = makeGrid(segments, rings, Poles::Both, [radius](float u, float v) {
         const float theta = glm::two_pi<float>() * u;
         const float phi = glm::pi<float>() * (1.0f - v);  // v = 1 at the north pole
         const glm::vec3 direction = sphereDirection(theta, phi);
         return SurfacePoint{radius * direction, direction, longitudeTangent(theta)};
     });
+    mesh.closed = true;
+    return mesh;
 }
 
 MeshData makeIcosphere(float radius, int subdivisions) {
@@ -237,6 +239,7 @@ MeshData makeIcosphere(float radius, int subdivisions) {
         mesh.normals.push_back(position);  // still on the unit sphere
         position *= radius;
     }
+    mesh.closed = true;
     return mesh;
 }
 
@@ -260,6 +263,7 @@ MeshData makeCube(float size) {
                    return SurfacePoint{half * onFace, face.normal, face.tangent};
                }));
     }
+    mesh.closed = true;
     return mesh;
 }
 
@@ -286,13 +290,15 @@ MeshData makeTorus(float majorRadius, float minorRadius, int majorSegments, int 
     requireAtLeast("makeTorus", "majorSegments", majorSegments, kMinAroundSegments);
     requireAtLeast("makeTorus", "minorSegments", minorSegments, kMinAroundSegments);
     requireIndexable("makeTorus", (uint64_t(majorSegments) + 1) * (uint64_t(minorSegments) + 1));
-    return makeGrid(majorSegments, minorSegments, Poles::None, [=](float u, float v) {
+    MeshData mesh = makeGrid(majorSegments, minorSegments, Poles::None, [=](float u, float v) {
         const float theta = glm::two_pi<float>() * u;  // around the y axis
         const float psi = glm::two_pi<float>() * v;    // around the tube, 0 on the outer equator
         const glm::vec3 outward(std::cos(theta), 0.0f, -std::sin(theta));
         const glm::vec3 normal = std::cos(psi) * outward + std::sin(psi) * glm::vec3(0, 1, 0);
         return SurfacePoint{majorRadius * outward + minorRadius * normal, normal, longitudeTangent(theta)};
     });
+    mesh.closed = true;
+    return mesh;
 }
 
 }  // namespace sandbox

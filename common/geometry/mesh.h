@@ -32,6 +32,9 @@ struct MeshData {
     std::vector<glm::vec2> uvs;       // texture coordinates; in [0,1] for the generators below
     std::vector<glm::vec4> tangents;  // xyz unit tangent (along +u), w = handedness ±1 for the bitangent
     std::vector<uint32_t> indices;    // triangles, counter-clockwise seen from outside
+    // A closed surface, seen from outside only: its back faces are always hidden behind its
+    // front faces, so GpuMesh culls them (the generators' solids; not a plane, not a file's).
+    bool closed = false;
 
     size_t vertexCount() const { return positions.size(); }
     size_t triangleCount() const { return indices.size() / 3; }

@@ -20,7 +20,7 @@ ShapeMeshes::ShapeMeshes() : unitQuad_(makePlane(kUnitSide, kUnitSide, kQuadDivi
 void ShapeMeshes::draw(const Program& program, const Sphere& sphere, const glm::mat4& view,
                        const glm::mat4& projection) const {
     setModel(program, sphere.model());
-    drawClosed(unitSpheres_.forRadius(onScreenRadius(sphere.centre, sphere.radius, view, projection, viewportHeight())));
+    unitSpheres_.forRadius(onScreenRadius(sphere.centre, sphere.radius, view, projection, viewportHeight())).draw();
 }
 
 void ShapeMeshes::draw(const Program& program, const Quad& quad) const {

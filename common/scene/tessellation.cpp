@@ -36,13 +36,6 @@ int sphereSegmentsFor(float radiusPixels, int maxSegments) {
     return std::min(stepped, maxSegments);
 }
 
-void drawClosed(const GpuMesh& mesh) {
-    const GLboolean culling = glIsEnabled(GL_CULL_FACE);
-    glEnable(GL_CULL_FACE);
-    mesh.draw();
-    if (!culling) glDisable(GL_CULL_FACE);
-}
-
 const GpuMesh& SphereLevels::forRadius(float radiusPixels) const {
     const int segments = sphereSegmentsFor(radiusPixels, maxSegments_);
     auto found = bySegments_.find(segments);

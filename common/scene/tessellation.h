@@ -35,11 +35,6 @@ int viewportHeight();
 // kOutlineErrorPixels; at most maxSegments.
 int sphereSegmentsFor(float radiusPixels, int maxSegments);
 
-// Draws a closed mesh (counter-clockwise outside) with its back faces culled: they are hidden
-// anyway, but llvmpipe would set up each one, and shade those drawn before the front faces
-// that cover them. The cull state is left as it was.
-void drawClosed(const GpuMesh& mesh);
-
 // Unit spheres (makeUVSphere, radius 1 at the origin), one per tessellation that
 // sphereSegmentsFor gives, each uploaded when first drawn.
 class SphereLevels {
