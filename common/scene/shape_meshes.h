@@ -25,8 +25,8 @@ public:
     void draw(const Program& program, const Quad& quad) const;
 
 private:
-    SphereLevels unitSpheres_{kSphereSegments};  // radius 1 at the origin
-    GpuMesh unitQuad_;                           // 1 x 1 in y = 0, facing +y
+    MeshLevels unitSpheres_ = unitSphereLevels(kSphereSegments);  // radius 1 at the origin
+    GpuMesh unitQuad_;                                             // 1 x 1 in y = 0, facing +y
 };
 
 }  // namespace sandbox::scene

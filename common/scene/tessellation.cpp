@@ -6,7 +6,6 @@
 
 #include <glm/gtc/constants.hpp>
 
-#include "geometry/mesh.h"
 #include "gl/gl.h"
 
 namespace sandbox::scene {
@@ -36,12 +35,15 @@ int sphereSegmentsFor(float radiusPixels, int maxSegments) {
     return std::min(stepped, maxSegments);
 }
 
-const GpuMesh& SphereLevels::forRadius(float radiusPixels) const {
+const GpuMesh& MeshLevels::forRadius(float radiusPixels) const {
     const int segments = sphereSegmentsFor(radiusPixels, maxSegments_);
     auto found = bySegments_.find(segments);
-    if (found == bySegments_.end())
-        found = bySegments_.emplace(segments, GpuMesh(makeUVSphere(1.0f, segments, segments / 2))).first;
+    if (found == bySegments_.end()) found = bySegments_.emplace(segments, GpuMesh(make_(segments))).first;
     return found->second;
+}
+
+MeshLevels unitSphereLevels(int maxSegments) {
+    return MeshLevels(maxSegments, [](int segments) { return makeUVSphere(1.0f, segments, segments / 2); });
 }
 
 }  // namespace sandbox::scene

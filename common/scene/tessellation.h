@@ -8,11 +8,14 @@
 // interpolated normal, so the surface's shape) with the analytic sphere's. A lab's reference
 // and a student's render go through the same code at the same size, so graded images still
 // compare like with like.
+#include <functional>
 #include <map>
+#include <utility>
 
 #include <glm/glm.hpp>
 
 #include "geometry/gpu_mesh.h"
+#include "geometry/mesh.h"
 
 namespace sandbox::scene {
 
@@ -35,16 +38,22 @@ int viewportHeight();
 // kOutlineErrorPixels; at most maxSegments.
 int sphereSegmentsFor(float radiusPixels, int maxSegments);
 
-// Unit spheres (makeUVSphere, radius 1 at the origin), one per tessellation that
-// sphereSegmentsFor gives, each uploaded when first drawn.
-class SphereLevels {
+// One shape at each tessellation sphereSegmentsFor gives, each made and uploaded when first
+// drawn: make(segments) builds it with that many segments around (e.g. a UV sphere's).
+class MeshLevels {
 public:
-    explicit SphereLevels(int maxSegments) : maxSegments_(maxSegments) {}
+    using Make = std::function<MeshData(int segments)>;
+    MeshLevels(int maxSegments, Make make) : maxSegments_(maxSegments), make_(std::move(make)) {}
+    // The mesh for a shape radiusPixels wide on the screen (onScreenRadius of its bounding sphere).
     const GpuMesh& forRadius(float radiusPixels) const;
 
 private:
     int maxSegments_;
+    Make make_;
     mutable std::map<int, GpuMesh> bySegments_;
 };
+
+// Unit spheres: makeUVSphere(1, segments, segments / 2).
+MeshLevels unitSphereLevels(int maxSegments);
 
 }  // namespace sandbox::scene

@@ -48,9 +48,10 @@ GpuEnvironment::GpuEnvironment(const std::array<sandbox::Image, sandbox::CubeMap
 EnvDraw::EnvDraw(sandbox::App& app, const sandbox::Program& mirrorCubeByHand)
     : picture_(app),
       cross_(app.loadProgram("common/panel.vert", "06_environment_mapping/cross.frag")),
-      sphere_(sandbox::makeUVSphere(kMirrorSphereRadius, kSphereSegments, kSphereRings)),
-      torus_(sandbox::makeTorus(kTorusMajor, kTorusMinor, kTorusMajorSegments, kTorusMinorSegments)),
-      sphereModel_(glm::translate(glm::mat4(1.0f), kMirrorSphereCentre)),
+      sphere_(sandbox::scene::unitSphereLevels(kMaxObjectSegments)),
+      torus_(kMaxObjectSegments,
+             [](int segments) { return sandbox::makeTorus(kTorusMajor, kTorusMinor, segments, segments / 2); }),
+      sphereModel_(glm::scale(glm::translate(glm::mat4(1.0f), kMirrorSphereCentre), glm::vec3(kMirrorSphereRadius))),
       torusModel_(glm::rotate(glm::translate(glm::mat4(1.0f), kTorusCentre), glm::radians(kTorusTiltDegrees),
                               glm::vec3(1.0f, 0.0f, 0.0f))) {
     // The stage files of each use and lookup the views draw with (scene.h).
@@ -114,9 +115,19 @@ void EnvDraw::drawObjects(Use use, const GpuEnvironment& env, Lookup lookup, con
     bindEnvironment(program, env);
     sandbox::scene::setCamera(program, camera, panel.aspect());
     sandbox::scene::setLighting(program, lighting);
-    for (const auto& [mesh, model] : {std::pair{&sphere_, sphereModel_}, std::pair{&torus_, torusModel_}}) {
-        sandbox::scene::setModel(program, model);
-        mesh->draw();
+    const glm::mat4 projection = sandbox::scene::fittedProjection(camera.lens(), panel.aspect());
+    const struct {
+        const sandbox::scene::MeshLevels& levels;
+        const glm::mat4& model;
+        glm::vec3 centre;
+        float radius;  // of the bounding sphere
+    } objects[] = {{sphere_, sphereModel_, kMirrorSphereCentre, kMirrorSphereRadius},
+                   {torus_, torusModel_, kTorusCentre, kTorusMajor + kTorusMinor}};
+    for (const auto& object : objects) {
+        sandbox::scene::setModel(program, object.model);
+        const float pixels = sandbox::scene::onScreenRadius(object.centre, object.radius, camera.view(), projection,
+                                                            sandbox::scene::viewportHeight());
+        object.levels.forRadius(pixels).draw();
     }
 }
 

@@ -14,6 +14,7 @@
 #include "scene/lighting.h"
 #include "scene/panels.h"
 #include "scene/picture.h"
+#include "scene/tessellation.h"
 #include "texture/texture.h"
 
 namespace environment_mapping {
@@ -70,7 +71,7 @@ private:
     std::map<std::pair<Use, Lookup>, const sandbox::Program*> programs_;
     sandbox::scene::PictureDraw picture_;
     const sandbox::Program& cross_;
-    sandbox::GpuMesh sphere_, torus_;
+    sandbox::scene::MeshLevels sphere_, torus_;  // the sphere: a unit one, scaled by sphereModel_
     glm::mat4 sphereModel_, torusModel_;
     sandbox::ScreenTriangle screen_;
 };

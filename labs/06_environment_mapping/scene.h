@@ -66,8 +66,9 @@ inline const glm::vec3 kTorusCentre{1.2f, 0.0f, 0.0f};
 inline constexpr float kTorusMajor = 0.75f;
 inline constexpr float kTorusMinor = 0.3f;
 inline constexpr float kTorusTiltDegrees = 60.0f;
-inline constexpr int kSphereSegments = 96, kSphereRings = 48;
-inline constexpr int kTorusMajorSegments = 96, kTorusMinorSegments = 48;
+// The most segments around the sphere and the torus (rings, and around the tube: half as many);
+// fewer where they are small on the screen (scene/tessellation.h).
+inline constexpr int kMaxObjectSegments = 96;
 
 // --- skybox: the environment behind everything, from the default camera: each pixel shows the
 //     cube map (the GPU's samplerCube) in the direction of its view ray; depth at the far plane.
