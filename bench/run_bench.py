@@ -361,11 +361,11 @@ def bench_class(build, env, scratch, size, labs, goal):
 
 
 # Issue 13: every view at 1280x720 in the window with the panel shown at >= 60 fps (08's PCSS
-# view soft at >= 30), the panel adding at most 1 ms.
+# views soft and ray_traced at >= 30, issue 11's goal), the panel adding at most 1 ms.
 WINDOW_SIZE = "1280x720"
 WINDOW_SCREEN = "1920x1080x24"  # the Xvfb screen: larger than the window
 WINDOW_FRAMES = 120  # the first ones (llvmpipe compiling state variants) are not timed: app.cpp
-FPS_GOAL, FPS_GOAL_BY_VIEW = 60.0, {("08_shadow_mapping", "soft"): 30.0}
+FPS_GOAL, FPS_GOAL_BY_VIEW = 60.0, {("08_shadow_mapping", "soft"): 30.0, ("08_shadow_mapping", "ray_traced"): 30.0}
 PANEL_GOAL_MS = 1.0
 SMOKE_FRAMES = 8  # half warm-up (app.cpp), then one finished and one free frame at least
 WINDOW_TIMINGS = ("period_ms", "frame_ms", "panel_ms")

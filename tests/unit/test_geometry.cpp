@@ -10,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -262,6 +264,47 @@ TEST(GeometryTorusParams, InvalidParametersThrow) {
     expectInvalidArgument([] { sandbox::makeTorus(1, 0.5f, 8, 2); }, "minorSegments", "2");
     expectInvalidArgument([] { sandbox::makeTorus(1, -0.5f, 8, 8); }, "minorRadius", "-0.5");
     expectInvalidArgument([] { sandbox::makeTorus(0.5f, 1, 8, 8); }, "majorRadius", "0.5");
+}
+
+// ---- closed surfaces ----------------------------------------------------------------------
+
+// Every edge, by its end points' positions (seams and poles repeat a position), is used by
+// exactly two triangles, once in each direction: a closed surface with consistent winding,
+// whose back faces a camera outside never sees.
+bool isClosed(const MeshData& mesh) {
+    constexpr float kPositionGrid = 1e4f;  // positions equal to 1e-4 are one point
+    std::map<std::tuple<long, long, long>, int> points;
+    std::vector<int> point(mesh.positions.size());
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+        const glm::vec3 q = glm::round(mesh.positions[i] * kPositionGrid);
+        point[i] = points.emplace(std::tuple<long, long, long>(long(q.x), long(q.y), long(q.z)), int(points.size()))
+                       .first->second;
+    }
+    std::map<std::pair<int, int>, int> directed;
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+        for (int k = 0; k < 3; ++k) {
+            const int a = point[mesh.indices[t + k]], b = point[mesh.indices[t + (k + 1) % 3]];
+            if (a != b) ++directed[{a, b}];  // a pole's degenerate edge joins copies of one point
+        }
+    for (const auto& [edge, count] : directed) {
+        const auto back = directed.find({edge.second, edge.first});
+        if (count != 1 || back == directed.end() || back->second != 1) return false;
+    }
+    return true;
+}
+
+TEST(GeometryClosed, SolidsAreClosedAndSaySo) {
+    for (const MeshData& solid : {sandbox::makeUVSphere(1, 16, 8), sandbox::makeIcosphere(1, 2), sandbox::makeCube(1),
+                                  sandbox::makeTorus(1, 0.4f, 16, 8)}) {
+        EXPECT_TRUE(solid.closed);
+        EXPECT_TRUE(isClosed(solid));
+    }
+}
+
+TEST(GeometryClosed, APlaneIsNot) {
+    const MeshData plane = sandbox::makePlane(1, 1, 2, 2);
+    EXPECT_FALSE(plane.closed);
+    EXPECT_FALSE(isClosed(plane));
 }
 
 // ---- validateMesh ------------------------------------------------------------------------
