@@ -90,7 +90,8 @@ ShadowDraw::ShadowDraw(sandbox::App& app)
 }
 
 void ShadowDraw::drawObjects(const sandbox::Program& program, const sandbox::scene::Lighting* lighting) const {
-    for (size_t i = 0; i < objects_.size(); ++i) {
+    // The floor last: the depth test then skips its shading (the shadow lookups) under the objects.
+    for (size_t i = objects_.size(); i-- > 0;) {
         if (lighting) {
             sandbox::scene::Lighting own = *lighting;
             if (objects_[i].kd != kParameterKd) own.material.kd = own.material.ka = objects_[i].kd;
