@@ -393,40 +393,52 @@ def window_timings(program, view, frames, panel, env, scratch):
     return timings
 
 
-def bench_window_views(build, labs, frames, runs, env, scratch):
-    """[row] per view: medians over the runs of each timing with the panel, and of the period
-    without it; runs with and without the panel take turns."""
+def view_row(program, lab, view, frames, runs, env, scratch):
+    """Medians over the runs of each timing with the panel shown, and of the period and the
+    panel's time with it hidden (--no-panel: ImGui's empty frame); the two take turns."""
+    shown, hidden = [], []
+    for _ in range(runs):
+        shown.append(window_timings(program, view, frames, True, env, scratch))
+        hidden.append(window_timings(program, view, frames, False, env, scratch))
+    row = {"lab": lab, "view": view}
+    for name in WINDOW_TIMINGS:
+        row[name] = median([t[name] for t in shown])
+    row["period_no_panel_ms"] = median([t["period_ms"] for t in hidden])
+    row["panel_hidden_ms"] = median([t["panel_ms"] for t in hidden])
+    return row
+
+
+def bench_window_views(build, labs, frames, runs, env, scratch, first_view_only=False):
     rows = []
     for lab, program in lab_programs(build, labs):
-        for view in lab_views(program):
-            shown, hidden = [], []
-            for _ in range(runs):
-                shown.append(window_timings(program, view, frames, True, env, scratch))
-                hidden.append(window_timings(program, view, frames, False, env, scratch))
-            row = {"lab": lab, "view": view}
-            for name in WINDOW_TIMINGS:
-                row[name] = median([t[name] for t in shown])
-            row["period_no_panel_ms"] = median([t["period_ms"] for t in hidden])
-            rows.append(row)
-            print_window_row(row, flush=True)
+        views = lab_views(program)
+        for view in views[:1] if first_view_only else views:
+            rows.append(view_row(program, lab, view, frames, runs, env, scratch))
+            print_window_row(rows[-1])
+        if first_view_only:
+            break
     return rows
 
 
-WINDOW_HEADER = (f"{'lab':22} {'view':16} {'period':>7} {'fps':>6} {'render+':>8} {'panel':>6} "
+WINDOW_HEADER = (f"{'lab':22} {'view':16} {'period':>7} {'fps':>6} {'render+':>8} {'panel':>6} {'hidden':>6} "
                  f"{'period':>7} {'panel':>6}  goal")
-WINDOW_HEADER_2 = (f"{'':22} {'':16} {'ms':>7} {'':>6} {'panel ms':>8} {'ms':>6} "
+WINDOW_HEADER_2 = (f"{'':22} {'':16} {'ms':>7} {'':>6} {'panel ms':>8} {'ms':>6} {'ms':>6} "
                    f"{'no-pnl':>7} {'cost':>6}")
 
 
-def print_window_row(row, flush=False):
+def panel_cost(row):
+    return row["period_ms"] - row["period_no_panel_ms"]
+
+
+def print_window_row(row):
     fps = 1000.0 / row["period_ms"] if row["period_ms"] > 0 else float("inf")
     goal = FPS_GOAL_BY_VIEW.get((row["lab"], row["view"]), FPS_GOAL)
-    cost = row["period_ms"] - row["period_no_panel_ms"]
     verdicts = [f">= {goal:.0f} fps " + ("met" if fps >= goal else "MISSED")]
-    if max(cost, row["panel_ms"]) > PANEL_GOAL_MS:
+    if panel_cost(row) > PANEL_GOAL_MS:
         verdicts.append(f"panel > {PANEL_GOAL_MS:.0f} ms")
     print(f"{row['lab']:22} {row['view']:16} {row['period_ms']:7.2f} {fps:6.1f} {row['frame_ms']:8.2f} "
-          f"{row['panel_ms']:6.2f} {row['period_no_panel_ms']:7.2f} {cost:6.2f}  {'; '.join(verdicts)}", flush=flush)
+          f"{row['panel_ms']:6.2f} {row['panel_hidden_ms']:6.2f} {row['period_no_panel_ms']:7.2f} "
+          f"{panel_cost(row):6.2f}  {'; '.join(verdicts)}", flush=True)
 
 
 def main_views(args, build):
@@ -443,8 +455,8 @@ def main_views(args, build):
     print(f"every view in a {WINDOW_SIZE} window (Xvfb), reference solutions, panel shown, --no-check; "
           f"{frames} frames, medians of {runs} run(s)")
     print("period: the loop's median period, swap included (fps = 1000/period); render+panel and panel: "
-          "ended by glFinish;\npanel cost: period - period with --no-panel (llvmpipe defers drawing to a "
-          "flush, so glFinish may overstate it)")
+          "ended by glFinish;\nhidden: the panel's glFinish-ended time with --no-panel (ImGui's empty frame and "
+          "the two glFinish); panel cost: period - period with --no-panel (the goal's measure)")
     print("load average at start: %.2f %.2f %.2f (on %d CPUs)" % (os.getloadavg() + (os.cpu_count() or 0,)))
     server = start_xvfb(WINDOW_SCREEN)
     try:
@@ -452,23 +464,16 @@ def main_views(args, build):
         env.pop("WAYLAND_DISPLAY", None)
         with tempfile.TemporaryDirectory(prefix="sandbox-bench-views-") as scratch:
             print(WINDOW_HEADER + "\n" + WINDOW_HEADER_2 + "\n" + "-" * len(WINDOW_HEADER))
-            if args.smoke:
-                lab, program = programs[0]
-                rows = []
-                for view in lab_views(program)[:1]:
-                    row = {"lab": lab, "view": view, **window_timings(program, view, frames, True, env, scratch)}
-                    row["period_no_panel_ms"] = window_timings(program, view, frames, False, env, scratch)["period_ms"]
-                    print_window_row(row)
-                    rows.append(row)
-            else:
-                rows = bench_window_views(build, args.labs, frames, runs, env, scratch)
+            rows = bench_window_views(build, args.labs, frames, runs, env, scratch, first_view_only=args.smoke)
     except RunFailed as error:
         print(f"run_bench: {error}", file=sys.stderr)
         return 1
     finally:
         stop_xvfb(server)
     met = sum(1000.0 / r["period_ms"] >= FPS_GOAL_BY_VIEW.get((r["lab"], r["view"]), FPS_GOAL) for r in rows)
-    print(f"\n{met} of {len(rows)} views meet their fps goal")
+    print(f"\n{met} of {len(rows)} views meet their fps goal; the panel's cost, median over the views: "
+          f"{median([panel_cost(r) for r in rows]):.2f} ms (periods), "
+          f"{median([r['panel_ms'] - r['panel_hidden_ms'] for r in rows]):.2f} ms (panel - hidden, glFinish)")
     print("load average at the end: %.2f %.2f %.2f" % os.getloadavg())
     if args.json:
         with open(args.json, "w", encoding="utf-8") as f:
