@@ -34,6 +34,14 @@ constexpr int kFirstViewKey = GLFW_KEY_1;
 constexpr int kMaxViewKeys = 9;
 constexpr int kHideKey = GLFW_KEY_H, kShowKey = GLFW_KEY_Y, kCameraKey = GLFW_KEY_C;
 constexpr size_t kFrameTimeWindow = 60;           // the panel's frame time: the median of this many
+// How often the panel's frame time changes: readable, and each change redraws the panel.
+constexpr double kFrameTimeRefreshMs = 500.0;
+// SANDBOX_TIMINGS=1 leaves out the first frames (at most half of --frames): llvmpipe compiles
+// each new state's shader variant when it is first drawn. After them, frames take turns: one
+// is ended by glFinish before and after the panel (frame_ms, panel_ms), the next runs free, as
+// a student's does, for period_ms: llvmpipe draws at a flush, so glFinish moves work around.
+constexpr int kTimingWarmupFrames = 10;
+bool finishedFrame(int frame) { return frame % 2 == 0; }
 constexpr const char* kGraderProgram = "grader";  // built beside the labs (./sandbox check builds it)
 // A difference is made again once what it depends on stayed put this long: each one renders
 // the lab twice afresh, too slow for every frame of a drag.
@@ -77,7 +85,7 @@ private:
     void showOverlay(const OverlayKey& key);
     Image renderAfresh(const RenderSettings& settings, bool solution);
     void save();
-    void drawPanel();
+    void drawPanel(bool finished);
 
     App& app_;
     Lab& lab_;
@@ -101,6 +109,7 @@ private:
     // SANDBOX_TIMINGS=1: render + panel and the panel alone (finished), the loop period.
     const bool timings_ = timing::wanted();
     std::vector<double> timedMs_, panelMs_, periodMs_;
+    Clock::time_point frameTimeShown_ = Clock::now();
 };
 
 void App::runWindow(Lab& lab, const std::vector<View>& views) { WindowLoop(*this, lab, views).run(); }
@@ -344,15 +353,18 @@ void WindowLoop::save() {
     model_.notice = "saved " + path;
 }
 
-void WindowLoop::drawPanel() {
+void WindowLoop::drawPanel(bool finished) {
     if (!panel_) return;
-    if (timings_) glFinish();
+    if (finished) glFinish();
     const auto start = Clock::now();
     Framebuffer::bindDefault(app_.width_, app_.height_);
     model_.currentView = current_;
     model_.showing = showing_;
     model_.dragged = dragged_;
-    model_.frameMs = timing::median({frameMs_.begin(), frameMs_.end()});
+    if (timing::msSince(frameTimeShown_) >= kFrameTimeRefreshMs) {
+        model_.frameMs = timing::median({frameMs_.begin(), frameMs_.end()});
+        frameTimeShown_ = Clock::now();
+    }
     model_.errors = app_.shaderErrors();
     const PanelRequests asked = panel_->draw(model_, app_.params_);
     if (!asked.changedParams.empty()) paramsChanged_ = true;
@@ -362,7 +374,7 @@ void WindowLoop::drawPanel() {
     resetCamera_ |= asked.resetCamera;
     screenshot_ |= asked.screenshot;
     if (asked.reload) app_.reloadPrograms(true);
-    if (timings_) {
+    if (finished) {
         glFinish();
         panelMs_.push_back(timing::msSince(start));
     }
@@ -371,13 +383,16 @@ void WindowLoop::drawPanel() {
 void WindowLoop::run() {
     Context& context = app_.context_;
     std::cout << "view " << views_[current_].name << ": " << views_[current_].description << "\n";
+    const int frames = app_.options_.frames;
+    const int warmup = frames > 0 ? std::min(kTimingWarmupFrames, frames / 2) : kTimingWarmupFrames;
     auto lastStart = Clock::now();
     while (!context.shouldClose()) {
         const auto start = Clock::now();
+        const bool finished = timings_ && app_.frame_ >= warmup && finishedFrame(app_.frame_);
         frameMs_.push_back(std::chrono::duration<double, std::milli>(start - lastStart).count());
         lastStart = start;
         if (frameMs_.size() > kFrameTimeWindow) frameMs_.pop_front();
-        if (timings_ && app_.frame_ > 0) periodMs_.push_back(frameMs_.back());
+        if (timings_ && app_.frame_ > warmup && !finishedFrame(app_.frame_ - 1)) periodMs_.push_back(frameMs_.back());
         context.pollEvents();
         app_.reloadPrograms(false);
         applyChanges();
@@ -397,15 +412,15 @@ void WindowLoop::run() {
             save();
             screenshot_ = false;
         }
-        drawPanel();
-        if (timings_) {
+        drawPanel(finished);
+        if (finished) {
             glFinish();
             timedMs_.push_back(timing::msSince(startRender));
         }
         context.swapBuffers();
         if (lastFrame) break;
     }
-    // period_ms: from one frame's start to the next, swap and events included (what fps is).
+    // period_ms: from a free frame's start to the next, swap and events included (what fps is).
     if (timings_)
         std::cerr << "timing frame_ms " << timing::median(timedMs_) << "\ntiming panel_ms "
                   << timing::median(panelMs_) << "\ntiming period_ms " << timing::median(periodMs_) << "\n";
