@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "geometry/mesh.h"
 #include "scene.h"
+#include "scene/camera_uniforms.h"
 #include "scene/user_model.h"
 #include "texture/procedural.h"
 
@@ -106,14 +107,20 @@ BumpInputs::BumpInputs(const sandbox::Params& params, const TangentsFunction& ta
       userAlbedo(!params.getString(kTextureParam).empty()),
       userNormalMap(!params.getString(kNormalMapParam).empty()),
       wall(wallData),
-      sphere(withTangents(makeSphere(kSphereSegments, kSphereRings), tangents)),
       smallSphere(withTangents(makeSphere(kSmallSphereSegments, kSmallSphereRings), tangents)),
       fineSphere(withTangents(makeSphere(kFineSphereSegments, kFineSphereRings), tangents)),
       frameSphere(frameSphereData),
       wallFrames(frameLines(wallData, kFrameLength, wallData.positions.size())),
-      sphereFrames(frameLines(frameSphereData, kFrameLength, frameSphereData.positions.size())) {
+      sphereFrames(frameLines(frameSphereData, kFrameLength, frameSphereData.positions.size())),
+      spheres_(kFineSphereSegments, [tangents](int segments) { return withTangents(makeSphere(segments, segments / 2), tangents); }) {
     const std::string& modelPath = params.getString(kModelParam);
     if (!modelPath.empty()) model.emplace(loadModel(modelPath, tangents));
+}
+
+const sandbox::GpuMesh& BumpInputs::sphereFor(const sandbox::OrbitCamera& camera, const sandbox::scene::Panel& panel) const {
+    const glm::mat4 projection = sandbox::scene::fittedProjection(camera.lens(), panel.aspect());
+    return spheres_.forRadius(sandbox::scene::onScreenRadius(glm::vec3(0.0f), kSphereRadius, camera.view(), projection,
+                                                             sandbox::scene::viewportHeight()));
 }
 
 }  // namespace bump_mapping

@@ -10,7 +10,10 @@
 #include <glm/glm.hpp>
 
 #include "app/params.h"
+#include "camera/camera.h"
 #include "geometry/gpu_mesh.h"
+#include "scene/panels.h"
+#include "scene/tessellation.h"
 #include "texture/texture.h"
 
 namespace bump_mapping {
@@ -53,8 +56,15 @@ struct BumpInputs {
     // normal map baked from the height map.
     sandbox::Texture2D albedo, normalMap;
     bool userAlbedo, userNormalMap;
-    sandbox::GpuMesh wall, sphere, smallSphere, fineSphere, frameSphere, wallFrames, sphereFrames;
+    sandbox::GpuMesh wall, smallSphere, fineSphere, frameSphere, wallFrames, sphereFrames;
     std::optional<UserModel> model;
+
+    // The bumped sphere tessellated for its size in the panel (its viewport set), with the
+    // tangents of `tangents`.
+    const sandbox::GpuMesh& sphereFor(const sandbox::OrbitCamera& camera, const sandbox::scene::Panel& panel) const;
+
+private:
+    sandbox::scene::MeshLevels spheres_;
 };
 
 }  // namespace bump_mapping

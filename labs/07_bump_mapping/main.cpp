@@ -80,18 +80,17 @@ protected:
                 if (i == 0) return d.picture(in.height, p);
                 d.surface(in.wall, identity, flat, camera, p, lighting);
             } else if (view.name == "bump") {
-                d.surface(i == 0 ? in.wall : in.sphere, identity, bumped, camera, p, lighting);
+                d.surface(i == 0 ? in.wall : in.sphereFor(camera, p), identity, bumped, camera, p, lighting);
             } else if (view.name == "normals") {
                 Look look = i == 0 ? flat : bumped;
                 look.showNormals = true;
-                d.surface(in.sphere, identity, look, camera, p, lighting);
+                d.surface(in.sphereFor(camera, p), identity, look, camera, p, lighting);
             } else if (view.name == "normal_map") {
                 drawNormalMapPanel(i, camera, p, lighting);
             } else if (view.name == "displacement" || view.name == "silhouette") {
                 Look look = bumped;
-                if (i == 1) look.surface = Surface::Displaced;
-                const bool fine = i == 1 || view.name == "silhouette";
-                d.surface(fine ? in.fineSphere : in.sphere, identity, look, camera, p, lighting);
+                if (i == 1) look.surface = Surface::Displaced;  // the fine sphere: its vertices move
+                d.surface(i == 1 ? in.fineSphere : in.sphereFor(camera, p), identity, look, camera, p, lighting);
             } else if (view.name == "strength") {
                 Look look = bumped;
                 look.knScale = kStrengthScales[size_t(i)];
@@ -110,7 +109,7 @@ private:
         const Surface middle = in.userNormalMap ? Surface::Flat : Surface::Bumped;
         const Look look{i == 1 ? middle : Surface::NormalMapped, &in.height, &in.normalMap, &in.albedo};
         if (in.model) return draw_->surface(in.model->mesh, in.model->fit, look, camera, p, lighting);
-        draw_->surface(in.sphere, glm::mat4(1.0f), look, camera, p, lighting);
+        draw_->surface(in.sphereFor(camera, p), glm::mat4(1.0f), look, camera, p, lighting);
     }
     void drawFramePanel(int i, const sandbox::OrbitCamera& camera, const Panel& p, const Lighting& lighting) const {
         const BumpInputs& in = *inputs_;

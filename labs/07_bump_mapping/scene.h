@@ -51,10 +51,10 @@ inline constexpr int kWallDivisions = 8;
 // kSphereTiles.x repetitions around and kSphereTiles.y from pole to pole (square at the equator).
 inline constexpr float kSphereRadius = 1.0f;
 inline const glm::vec2 kSphereTiles{4.0f, 2.0f};
-// Tessellated by need (on llvmpipe a frame's cost is mostly its triangles): bump mapping needs
-// none for its detail, so the sphere's are only for a smooth outline; the strength row's small
-// spheres get fewer.
-inline constexpr int kSphereSegments = 96, kSphereRings = 48;
+// Tessellated by need (scene/tessellation.h; on llvmpipe a frame's cost is mostly its
+// triangles): bump mapping needs none for its detail, so the bumped sphere's are only for a
+// smooth outline at the size it is drawn, up to the fine sphere's; the strength row's small
+// spheres get few.
 inline constexpr int kSmallSphereSegments = 48, kSmallSphereRings = 24;
 // The finely tessellated sphere that displacement moves: 4 texels per vertex, so that a
 // brick's bevel (kBricks, 6 texels) spans one or two vertices; finer costs more than it shows.
