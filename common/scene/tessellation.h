@@ -19,9 +19,9 @@
 
 namespace sandbox::scene {
 
-inline constexpr float kOutlineErrorPixels = 0.5f;      // below what a pixel's rounding shows
-inline constexpr float kSurfaceErrorFraction = 0.0025f;  // 48 segments
-inline constexpr int kSphereSegmentStep = 8;            // few distinct meshes
+inline constexpr float kOutlineErrorPixels = 0.5f;       // below what a pixel's rounding shows
+inline constexpr float kSurfaceErrorFraction = 0.0025f;  // of the radius: 48 segments at least
+inline constexpr int kSphereSegmentStep = 8;             // few distinct meshes
 
 // The radius in pixels of a world-space sphere seen through view and projection into a
 // viewport viewportHeight pixels high (its angular size, as if straight ahead); +infinity when
