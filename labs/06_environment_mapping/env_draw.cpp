@@ -109,7 +109,6 @@ void EnvDraw::drawObjects(Use use, const GpuEnvironment& env, Lookup lookup, con
     // is singular straight ahead (its whole rim), and only the rough metal is blurred, not the
     // world around it.
     const bool ownSky = lookup != Lookup::Probe && lookup != Lookup::CubeAtLod;
-    sky(env, ownSky ? lookup : Lookup::Cube, camera, panel);
     const sandbox::Program& program = this->program(use, lookup);
     program.use();
     bindEnvironment(program, env);
@@ -129,6 +128,8 @@ void EnvDraw::drawObjects(Use use, const GpuEnvironment& env, Lookup lookup, con
                                                             sandbox::scene::viewportHeight());
         object.levels.forRadius(pixels).draw();
     }
+    // After the objects: the depth test then skips the sky's lookups behind them.
+    sky(env, ownSky ? lookup : Lookup::Cube, camera, panel);
 }
 
 void EnvDraw::mirrors(const GpuEnvironment& env, Lookup lookup, const sandbox::OrbitCamera& camera,
