@@ -8,6 +8,9 @@ target_compile_definitions(sandbox_common PUBLIC
   SANDBOX_SOURCE_ROOT="${SANDBOX_SOURCE_ROOT}"
   GLFW_INCLUDE_NONE)
 target_compile_options(sandbox_common PRIVATE -Wall -Wextra)
+# Compiled in batches of files (a unity build), which saves each batch parsing the same headers
+# again: file-local names must differ across the library's files.
+set_target_properties(sandbox_common PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 # GLM, the GL loader and the standard library, parsed once for the framework and every lab
 # (cmake/Lab.cmake reuses it). A header is only used with the macros it was made with, so
 # every user compiles with -pthread (_REENTRANT), as OpenEXR's flags make this library.

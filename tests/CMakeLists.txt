@@ -28,6 +28,7 @@ function(sandbox_add_test_program name folder)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp")
   add_executable(${name} ${sources})
   sandbox_fast_test_build(${name})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
   target_link_libraries(${name} PRIVATE sandbox_common GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     SANDBOX_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -86,20 +87,26 @@ sandbox_fast_test_build(grading_engine)
 add_executable(grader_gl_worker grading/worker_main.cpp)
 target_link_libraries(grader_gl_worker PRIVATE grading_engine)
 
-file(GLOB grader_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/grading/grader_main.cpp"
-                                           "${CMAKE_CURRENT_SOURCE_DIR}/grading/student_cpp.cpp"
-                                           "${CMAKE_CURRENT_SOURCE_DIR}/graded/*.cpp"
-                                           "${CMAKE_CURRENT_SOURCE_DIR}/graded/public/*.cpp")
-# graded/probes/ holds the mains the grader builds with a student's C++ at grading time
-# (grading/student_cpp.h); they are never part of the grader itself.
-list(FILTER grader_sources EXCLUDE REGEX "/graded/probes/")
-add_executable(grader ${grader_sources})
+# The graded tests are compiled in batches of files (a unity build: each file's names are in a
+# namespace of its own), which saves each batch parsing the same headers again.
+set(SANDBOX_GRADED_BATCH 7)
+file(GLOB hidden_graded_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/graded/*.cpp")
+add_executable(grader grading/grader_main.cpp grading/student_cpp.cpp ${hidden_graded_sources})
+set_source_files_properties(grading/grader_main.cpp grading/student_cpp.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 add_dependencies(grader grader_gl_worker)
-sandbox_fast_test_build(grader)
-# The folder decides a graded test's visibility (grading/registry.h).
+# The folder decides a graded test's visibility (grading/registry.h): graded/public/ is built
+# with GRADED_PUBLIC_TEST, as a library of its own. graded/probes/ holds the mains the grader
+# builds with a student's C++ at grading time (grading/student_cpp.h), never part of the grader.
 file(GLOB public_graded_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/graded/public/*.cpp")
-set_source_files_properties(${public_graded_sources} PROPERTIES COMPILE_DEFINITIONS GRADED_PUBLIC_TEST)
-target_include_directories(grader PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/graded")
+add_library(graded_public OBJECT ${public_graded_sources})
+target_compile_definitions(graded_public PRIVATE GRADED_PUBLIC_TEST)
+foreach(target grader graded_public)
+  sandbox_fast_test_build(${target})
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${SANDBOX_GRADED_BATCH})
+  target_include_directories(${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/graded")
+  target_link_libraries(${target} PRIVATE grading_engine)
+endforeach()
+target_link_libraries(grader PRIVATE graded_public)
 # The compiler and glm the grader builds a student's C++ with: the project's own. glm's
 # directories that the compiler searches anyway are left out (-isystem /usr/include breaks
 # the C++ library's #include_next).
@@ -123,10 +130,10 @@ target_compile_definitions(grader PRIVATE
   SANDBOX_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
   SANDBOX_GLM_INCLUDE_DIRS="${grader_glm_includes}"
   SANDBOX_PROBE_OBJECTS="$<JOIN:$<TARGET_OBJECTS:grading_probes>,|>")
-target_link_libraries(grader PRIVATE grading_engine)
 # Both render every lab in-process: the grader the reference, the worker the student's.
 foreach(lab IN LISTS lab_targets)
   target_link_libraries(grader PRIVATE lab_${lab})
+  target_link_libraries(graded_public PRIVATE lab_${lab})
   target_link_libraries(grader_gl_worker PRIVATE lab_${lab})
 endforeach()
 # A handout has no reference C++: its GL worker renders the views with the student's own C++

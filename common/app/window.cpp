@@ -54,19 +54,6 @@ glm::vec3 turned(const glm::vec3& v, float yaw, float pitch, const glm::vec3& ri
     return glm::vec3(aboutRight * aboutUp * glm::vec4(v, 0.0f));
 }
 
-// What the picture over the scene depends on; unset (view npos) when there is none.
-struct OverlayKey {
-    Showing showing = Showing::Yours;
-    size_t view = std::string::npos;
-    glm::mat4 camera{0.0f};
-    std::vector<Params::Value> params;
-    int reloads = 0, width = 0, height = 0;
-    bool operator==(const OverlayKey& o) const {
-        return showing == o.showing && view == o.view && camera == o.camera && params == o.params &&
-               reloads == o.reloads && width == o.width && height == o.height;
-    }
-};
-
 }  // namespace
 
 class WindowLoop {
@@ -75,6 +62,19 @@ public:
     void run();
 
 private:
+    // What the picture over the scene depends on; unset (view npos) when there is none.
+    struct OverlayKey {
+        Showing showing = Showing::Yours;
+        size_t view = std::string::npos;
+        glm::mat4 camera{0.0f};
+        std::vector<Params::Value> params;
+        int reloads = 0, width = 0, height = 0;
+        bool operator==(const OverlayKey& o) const {
+            return showing == o.showing && view == o.view && camera == o.camera && params == o.params &&
+                   reloads == o.reloads && width == o.width && height == o.height;
+        }
+    };
+
     void installCallbacks();
     void selectView(size_t index);
     void dragLight(double dx, double dy);

@@ -15,6 +15,9 @@ namespace sandbox {
 
 enum class Backend { Auto, Glfw, Egl, OSMesa };
 
+// The GL version every back-end asks for: the labs' shaders are #version 330 core.
+constexpr int kGLMajor = 3, kGLMinor = 3;
+
 // "auto", "glfw", "egl", "osmesa" -> Backend; throws UsageError naming the value otherwise.
 Backend parseBackend(const std::string& name);
 std::string backendName(Backend b);

@@ -17,9 +17,8 @@
 namespace sandbox {
 namespace {
 
-constexpr EGLint kGLMajor = 3, kGLMinor = 3;
 constexpr int kMaxDevices = 16;
-const char* kOthers = "try --gl osmesa, or --gl glfw with a display";
+const char* kEglAlternatives = "try --gl osmesa, or --gl glfw with a display";
 
 std::string eglErrorName(EGLint e) {
     switch (e) {
@@ -36,7 +35,7 @@ std::string eglErrorName(EGLint e) {
 }
 
 [[noreturn]] void fail(const std::string& what) {
-    throw ContextError("egl: " + what + " (" + eglErrorName(eglGetError()) + "); " + kOthers);
+    throw ContextError("egl: " + what + " (" + eglErrorName(eglGetError()) + "); " + kEglAlternatives);
 }
 
 bool hasExtension(const char* list, const char* name) {
@@ -91,10 +90,10 @@ PlatformDisplay openDisplay() {
     }
     if (platform == "device")
         throw ContextError("egl: SANDBOX_EGL_PLATFORM=device but no hardware EGL device was found; " +
-                           std::string(kOthers));
+                           std::string(kEglAlternatives));
     if (!hasExtension(clientExtensions, "EGL_MESA_platform_surfaceless"))
         throw ContextError("egl: EGL_MESA_platform_surfaceless is not available (is libegl-mesa0 installed?); " +
-                           std::string(kOthers));
+                           std::string(kEglAlternatives));
     EGLDisplay d = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (d == EGL_NO_DISPLAY) fail("cannot open the surfaceless display");
     return {d, "egl (surfaceless)"};

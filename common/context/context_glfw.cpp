@@ -8,8 +8,7 @@
 namespace sandbox {
 namespace {
 
-constexpr int kGLMajor = 3, kGLMinor = 3;
-const char* kOthers = "without a display use --gl egl or --gl osmesa";
+const char* kGlfwAlternatives = "without a display use --gl egl or --gl osmesa";
 
 std::string& lastGlfwError() {
     static std::string message;
@@ -23,7 +22,7 @@ public:
     explicit GlfwContextImpl(const ContextOptions& options) {
         glfwSetErrorCallback([](int, const char* description) { lastGlfwError() = description; });
         if (!glfwInit())
-            throw ContextError("glfw: cannot start (" + lastGlfwError() + "); " + kOthers);
+            throw ContextError("glfw: cannot start (" + lastGlfwError() + "); " + kGlfwAlternatives);
         glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, kGLMajor);
         glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, kGLMinor);
         glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -32,7 +31,7 @@ public:
         window_ = glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
         if (!window_) {
             glfwTerminate();
-            throw ContextError("glfw: cannot open a GL 3.3 core window (" + lastGlfwError() + "); " + kOthers);
+            throw ContextError("glfw: cannot open a GL 3.3 core window (" + lastGlfwError() + "); " + kGlfwAlternatives);
         }
         glfwMakeContextCurrent(window_);
         glfwSwapInterval(1);

@@ -17,7 +17,6 @@ namespace {
 
 constexpr const char* kLibraryNames[] = {"libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"};
 constexpr int kDepthBits = 24;
-constexpr int kGLMajor = 3, kGLMinor = 3;
 
 struct OSMesaApi {
     void* library = nullptr;
@@ -33,7 +32,7 @@ GLADapiproc osmesaGetProc(const char* name) {
     return reinterpret_cast<GLADapiproc>(gApi->getProcAddress(name));
 }
 
-const char* kOthers = "try --gl egl (EGL surfaceless) or --gl glfw with a display";
+const char* kOSMesaAlternatives = "try --gl egl (EGL surfaceless) or --gl glfw with a display";
 
 OSMesaApi& loadApi() {
     static OSMesaApi api;
@@ -49,10 +48,10 @@ OSMesaApi& loadApi() {
     }
     if (!api.library)
         throw ContextError("osmesa: libOSMesa not found (tried " + tried +
-                           "; Mesa 25.1 and later no longer ship it); " + kOthers);
+                           "; Mesa 25.1 and later no longer ship it); " + kOSMesaAlternatives);
     auto sym = [&](auto& fn, const char* name) {
         fn = reinterpret_cast<std::remove_reference_t<decltype(fn)>>(dlsym(api.library, name));
-        if (!fn) throw ContextError(std::string("osmesa: libOSMesa lacks ") + name + "; " + kOthers);
+        if (!fn) throw ContextError(std::string("osmesa: libOSMesa lacks ") + name + "; " + kOSMesaAlternatives);
     };
     sym(api.createContextAttribs, "OSMesaCreateContextAttribs");
     sym(api.makeCurrent, "OSMesaMakeCurrent");
@@ -73,12 +72,12 @@ public:
                                0};
         context_ = api_.createContextAttribs(attribs, nullptr);
         if (!context_)
-            throw ContextError("osmesa: cannot create a GL 3.3 core context; " + std::string(kOthers));
+            throw ContextError("osmesa: cannot create a GL 3.3 core context; " + std::string(kOSMesaAlternatives));
         // OSMesa needs a colour buffer to make the context current. Rendering goes to the
         // App's screen FBO, so one pixel is enough.
         buffer_.resize(4);
         if (!api_.makeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, 1, 1))
-            throw ContextError("osmesa: OSMesaMakeCurrent failed; " + std::string(kOthers));
+            throw ContextError("osmesa: OSMesaMakeCurrent failed; " + std::string(kOSMesaAlternatives));
         gApi = &api_;
         loadGLFunctions(osmesaGetProc, "osmesa");
     }

@@ -11,6 +11,10 @@
 #include "image/image.h"
 #include "lab_runner.h"
 
+// A namespace of its own: the test programs compile their files in batches (a unity build,
+// tests/CMakeLists.txt), where file-local names would meet.
+namespace cli_lab06_panoramas {
+
 using namespace sandbox;
 using sandbox::testing::runLabProcess;
 using sandbox::testing::TempDir;
@@ -73,3 +77,5 @@ TEST(Lab06Panoramas, BadFilesNameTheFile) {
     EXPECT_EQ(r.exitCode, kFailure) << r.err;
     EXPECT_NE(r.err.find("broken.hdr"), std::string::npos) << r.err;
 }
+
+}  // namespace cli_lab06_panoramas

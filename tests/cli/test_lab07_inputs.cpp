@@ -7,6 +7,10 @@
 #include "image/image.h"
 #include "lab_runner.h"
 
+// A namespace of its own: the test programs compile their files in batches (a unity build,
+// tests/CMakeLists.txt), where file-local names would meet.
+namespace cli_lab07_inputs {
+
 using namespace sandbox;
 using sandbox::testing::runLabProcess;
 using sandbox::testing::TempDir;
@@ -72,3 +76,5 @@ TEST(Lab07Inputs, BadFilesNameTheFileAndWhy) {
                   "unknown image type");
     expectFileFailure(renderNormalMap(dir, {"texture=" + dir / "missing.png"}), "missing.png", "");
 }
+
+}  // namespace cli_lab07_inputs

@@ -7,6 +7,10 @@
 #include "image/image.h"
 #include "lab_runner.h"
 
+// A namespace of its own: the test programs compile their files in batches (a unity build,
+// tests/CMakeLists.txt), where file-local names would meet.
+namespace cli_lab08_params {
+
 using namespace sandbox;
 using sandbox::testing::runLabProcess;
 using sandbox::testing::TempDir;
@@ -50,3 +54,5 @@ TEST(Lab08Params, TheSpotLightAndASmallMapRender) {
     ASSERT_EQ(traced.exitCode, 0) << traced.err;
     EXPECT_EQ(readPng(dir / "out.png").width, 96);
 }
+
+}  // namespace cli_lab08_params

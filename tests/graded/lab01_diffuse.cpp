@@ -13,6 +13,10 @@
 #include "public/lab01_inputs.h"
 #include "registry.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace hidden_lab01_diffuse {
+
 namespace {
 
 using namespace grading;
@@ -146,3 +150,5 @@ GRADED_TEST(Lab01, LambertMatchesFormula, 15) {
 }
 
 }  // namespace
+
+}  // namespace hidden_lab01_diffuse

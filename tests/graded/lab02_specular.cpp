@@ -22,6 +22,10 @@
 #include "public/lab02_inputs.h"
 #include "registry.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace hidden_lab02_specular {
+
 namespace {
 
 using namespace grading;
@@ -208,3 +212,5 @@ GRADED_TEST(Lab02, HalfVectorNotReflection, 8) {
         inputs, std::string(kLecture) + " On these inputs n·h and Phong's R·v (R = reflect(−l, n)) differ a lot: "
                                         "h is tilted from n, and R is about twice as far from v."));
 }
+
+}  // namespace hidden_lab02_specular

@@ -22,6 +22,10 @@
 #include "public/lab03_inputs.h"
 #include "registry.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace hidden_lab03_ambient {
+
 namespace {
 
 using namespace grading;
@@ -214,3 +218,5 @@ GRADED_TEST(Lab03, BlinnPhongMatchesFormula, 25) {
     };
     expectOk(matchesOracleOrSuspect(check, suspects, cases, got, kMostOf));
 }
+
+}  // namespace hidden_lab03_ambient

@@ -29,6 +29,10 @@
 #include "registry.h"
 #include "scene/sphere_scene.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace hidden_lab04_shading_frequency {
+
 namespace {
 
 using namespace grading;
@@ -451,3 +455,5 @@ GRADED_TEST(Lab04, PhongShadingMatchesFormula, 5) {
         "interpolatedNormal(n), eye), at the pixel's own position p with the interpolated normal re-normalised.",
         {{kNotRenormalised, [&](const ShadingCase& s) { return in.blinnPhong(s, s.point, s.a); }}});
 }
+
+}  // namespace hidden_lab04_shading_frequency

@@ -30,6 +30,10 @@
 #include "public/lab04_vertex_normals.h"
 #include "registry.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace hidden_lab04_vertex_normals {
+
 namespace {
 
 using namespace grading;
@@ -321,3 +325,5 @@ GRADED_TEST(Lab04, RandomMeshes, 6) {
 }
 
 }  // namespace
+
+}  // namespace hidden_lab04_vertex_normals

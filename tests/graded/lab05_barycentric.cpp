@@ -19,6 +19,10 @@
 #include "public/lab05_barycentric.h"
 #include "registry.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace hidden_lab05_barycentric {
+
 namespace {
 
 using namespace lab05;
@@ -263,3 +267,5 @@ GRADED_TEST(Lab05, InterpolateMatchesOracle, 3) {
 }
 
 }  // namespace
+
+}  // namespace hidden_lab05_barycentric

@@ -32,6 +32,10 @@
 #include "scene/panels.h"
 #include "scene/sphere_scene.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace hidden_lab05_texture_mapping {
+
 namespace {
 
 using namespace grading;
@@ -513,3 +517,5 @@ GRADED_TEST(Lab05, BakedTexelsMatchFormula, 5) {
                       << wrong << " of " << probes << " probe pixels differ by more than " << kBakeLevels
                       << "/255; the most at " << example << ". textureKd must read the texture at uv as it is (no 1 - v).";
 }
+
+}  // namespace hidden_lab05_texture_mapping

@@ -23,10 +23,14 @@
 #include "public/lab06_cube_from_latlong.h"
 #include "registry.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace hidden_lab06_cube_from_latlong {
+
 namespace {
 
 using namespace grading;
-using namespace lab06;
+using namespace lab06_cube;
 using cube_oracle::glCubeDirection;
 using cube_oracle::glCubeLookup;
 
@@ -365,3 +369,5 @@ GRADED_TEST(Lab06, FacePixelsWhereGLSamples, 4) {
                           << likely(namedFaceMistake(panorama, got), kFacesHint);
     });
 }
+
+}  // namespace hidden_lab06_cube_from_latlong

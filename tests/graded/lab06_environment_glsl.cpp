@@ -21,6 +21,10 @@
 #include "public/lab06_inputs.h"
 #include "registry.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace hidden_lab06_environment_glsl {
+
 namespace {
 
 using namespace grading;
@@ -341,3 +345,5 @@ GRADED_TEST(Lab06, MirrorBallUvMatchesFormula, 4) {
                     kMirrorBallSuspects, false,
                     "With r normalised: m = 2 sqrt(r.x^2 + r.y^2 + (r.z + 1)^2), (s, t) = (r.x / m + 0.5, r.y / m + 0.5).");
 }
+
+}  // namespace hidden_lab06_environment_glsl

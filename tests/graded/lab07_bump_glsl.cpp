@@ -23,6 +23,10 @@
 #include "public/lab07_inputs.h"
 #include "registry.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace hidden_lab07_bump_glsl {
+
 namespace {
 
 using namespace grading;
@@ -497,3 +501,5 @@ GRADED_TEST(Lab07, DisplacedPositionMatchesFormula, 3) {
     expectOk(graded::matchesOracleOrSuspect(kDisplacementCheck, kDisplacementSuspects, cases, got,
                                             graded::MostOf::WrongResults));
 }
+
+}  // namespace hidden_lab07_bump_glsl

@@ -28,6 +28,10 @@
 #include "public/lab07_tangents.h"
 #include "registry.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace hidden_lab07_tangents {
+
 namespace {
 
 using namespace grading;
@@ -424,3 +428,5 @@ GRADED_TEST(Lab07, LabMeshes, 5) {
                   "(each counts by |dP/du|, how far the texture stretches over it), Gram-Schmidt against the vertex "
                   "normal, w = −1 where cross(N, T)·sumB < 0");
 }
+
+}  // namespace hidden_lab07_tangents

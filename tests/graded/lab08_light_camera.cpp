@@ -20,9 +20,13 @@
 #include "public/lab08_light_camera.h"
 #include "registry.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace hidden_lab08_light_camera {
+
 namespace {
 
-using namespace lab08;
+using namespace lab08_camera;
 using glm::dvec2;
 using grading::str;
 
@@ -412,3 +416,5 @@ GRADED_TEST(Lab08, DirectionalLightProjectionMatchesContract, 3) {
 }
 GRADED_TEST(Lab08, SpotLightViewMatchesContract, 3) { expectContract(Light::Spot, Part::View); }
 GRADED_TEST(Lab08, SpotLightProjectionMatchesContract, 3) { expectContract(Light::Spot, Part::Projection); }
+
+}  // namespace hidden_lab08_light_camera

@@ -24,6 +24,10 @@
 #include "public/lab08_inputs.h"
 #include "registry.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace hidden_lab08_shadow_glsl {
+
 namespace {
 
 using namespace grading;
@@ -685,3 +689,5 @@ GRADED_TEST(Lab08, PcfMatchesFormula, 5) { expectMatches(kPcf); }
 GRADED_TEST(Lab08, BlockerDepthMatchesFormula, 4) { expectMatches(kBlocker); }
 GRADED_TEST(Lab08, PenumbraWidthMatchesFormula, 3) { expectMatches(kPenumbra); }
 GRADED_TEST(Lab08, PcssMatchesFormula, 4) { expectMatches(kPcss); }
+
+}  // namespace hidden_lab08_shadow_glsl

@@ -12,11 +12,15 @@ std::vector<GradedTestInfo>& tests() {
 constexpr const char* kSuitePrefix = "Lab";
 }  // namespace
 
-bool registerGradedTest(const char* suite, const char* name, int points, Visibility visibility) {
+bool registerGradedTest(const char* suite, const char* name, int points, Visibility visibility, const char* file) {
     const std::string s = suite;
     if (s.rfind(kSuitePrefix, 0) != 0 || s.size() <= 3)
         throw std::logic_error("graded test suite '" + s + "' must be named LabNN");
-    tests().push_back({s, name, std::stoi(s.substr(3)), points, visibility});
+    GradedTestInfo test{s, name, std::stoi(s.substr(3)), points, visibility, file};
+    auto& all = tests();
+    const auto after = std::upper_bound(all.begin(), all.end(), test,
+                                        [](const GradedTestInfo& a, const GradedTestInfo& b) { return a.file < b.file; });
+    all.insert(after, std::move(test));
     return true;
 }
 

@@ -27,11 +27,15 @@ struct GradedTestInfo {
     int lab = 0;        // 1
     int points = 0;
     Visibility visibility = Visibility::Hidden;
+    std::string file;   // the source file it is defined in
     std::string fullName() const { return suite + "." + name; }
 };
 
-bool registerGradedTest(const char* suite, const char* name, int points, Visibility visibility);
-const std::vector<GradedTestInfo>& gradedTests();  // in registration order
+// `file` orders the tests (then the order within the file), whatever order the linker
+// put the files' registrations in.
+bool registerGradedTest(const char* suite, const char* name, int points, Visibility visibility,
+                        const char* file = "");
+const std::vector<GradedTestInfo>& gradedTests();  // by file, then in registration order
 std::vector<GradedTestInfo> gradedTestsOfLab(int lab);
 std::vector<int> gradedLabs();  // lab numbers that have tests, ascending
 
@@ -45,5 +49,5 @@ std::vector<int> gradedLabs();  // lab numbers that have tests, ascending
 
 #define GRADED_TEST(Suite, Name, Points)                                                              \
     static const bool kGraded_##Suite##_##Name =                                                      \
-        ::grading::registerGradedTest(#Suite, #Name, Points, GRADED_TEST_VISIBILITY);                 \
+        ::grading::registerGradedTest(#Suite, #Name, Points, GRADED_TEST_VISIBILITY, __FILE__);       \
     TEST(Suite, Name)

@@ -22,6 +22,10 @@
 #include "scene/camera_uniforms.h"
 #include "scene/sphere_scene.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace public_lab01_diffuse {
+
 namespace {
 
 using namespace grading;
@@ -309,3 +313,5 @@ GRADED_TEST(Lab01, ImageTwoViews, 4) { expectView("two_views", kTwoViewsSettings
 GRADED_TEST(Lab01, ImageCosine, 4) { expectView("cosine", {320, 96}); }
 
 }  // namespace
+
+}  // namespace public_lab01_diffuse

@@ -27,6 +27,10 @@
 #include "render_pixels.h"
 #include "scene/sphere_scene.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace public_lab02_specular {
+
 namespace {
 
 using namespace grading;
@@ -490,3 +494,5 @@ GRADED_TEST(Lab02, ImageCosinePower, 5) {
     expectView("cosine_power", "余弦指数: the highlight alone (and a faint diffuse outline) for p = 1, 10, "
                                "50, 150, 500, narrower from left to right");
 }
+
+}  // namespace public_lab02_specular

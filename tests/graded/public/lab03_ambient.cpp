@@ -24,6 +24,10 @@
 #include "render_pixels.h"
 #include "scene/sphere_scene.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace public_lab03_ambient {
+
 namespace {
 
 using namespace grading;
@@ -267,3 +271,5 @@ GRADED_TEST(Lab03, ImageBlinnPhong, 6) {
     expectView("blinn_phong", "ambient, diffuse, specular and their sum blinnPhong(), left to right");
 }
 GRADED_TEST(Lab03, ImageSum, 5) { expectView("sum", "L = La + Ld + Ls: your blinnPhong"); }
+
+}  // namespace public_lab03_ambient

@@ -32,6 +32,10 @@
 #include "registry.h"
 #include "scene/panels.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace public_lab04_shading_frequency {
+
 namespace {
 
 using namespace grading;
@@ -341,3 +345,5 @@ GRADED_TEST(Lab04, ImageHighlight, 1) {
         "highlight", kHighlightView,
         "one large triangle: Gouraud (left) misses the highlight, Phong shading (right) shows it");
 }
+
+}  // namespace public_lab04_shading_frequency

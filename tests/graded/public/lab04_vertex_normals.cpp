@@ -24,6 +24,10 @@
 #include "public/lab04_vertex_normals.h"
 #include "registry.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace public_lab04_vertex_normals {
+
 namespace {
 
 using namespace grading;
@@ -216,3 +220,5 @@ GRADED_TEST(Lab04, OneNormalPerVertex, 3) {
         {{"an empty mesh (no vertices, no faces)", {}, {}}, {}},
     });
 }
+
+}  // namespace public_lab04_vertex_normals

@@ -19,6 +19,10 @@
 #include "public/lab05_barycentric.h"
 #include "registry.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace public_lab05_barycentric {
+
 namespace {
 
 using namespace lab05;
@@ -276,3 +280,5 @@ GRADED_TEST(Lab05, InterpolateIsLinear, 3) {
         },
         likelyValues(calls, got), kInterpolateHint));
 }
+
+}  // namespace public_lab05_barycentric

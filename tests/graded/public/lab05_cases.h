@@ -23,7 +23,7 @@ using glm::dvec3;
 using glm::vec2;
 using glm::vec3;
 
-constexpr std::uint32_t kSeed = 20200318;  // the public tests'; the hidden ones have their own
+constexpr std::uint32_t kBarycentricSeed = 20200318;  // the public tests'; the hidden ones have their own
 // Texel coordinates of the largest texture the labs bake (a 4096 x 4096 texture).
 constexpr float kLargestTexel = 4096.0f;
 // A correct barycentric() in float is off from the exact weights by a few float epsilons
@@ -111,7 +111,7 @@ inline const Shape kWellShaped{"a well-shaped triangle in a 4096² texture", 0.0
 
 class Cases {
 public:
-    explicit Cases(std::uint32_t seed = kSeed) : random_(seed, graded::Random::Floats::Bits) {}
+    explicit Cases(std::uint32_t seed = kBarycentricSeed) : random_(seed, graded::Random::Floats::Bits) {}
 
     // A point of a triangle of `shape`, at `where` (Corner, Inside or Outside).
     PointCase point(const Shape& shape, Where where) {

@@ -26,6 +26,10 @@
 #include "render_pixels.h"
 #include "scene/panels.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace public_lab05_texture_mapping {
+
 namespace {
 
 using namespace grading;
@@ -288,3 +292,5 @@ GRADED_TEST(Lab05, ImageBake, 2) {
     expectViewMatchesReference("bake", "the shading baked into a texture (shown by your textureKd), the sphere "
                                        "wearing it, and the live shading");
 }
+
+}  // namespace public_lab05_texture_mapping

@@ -21,10 +21,14 @@
 #include "public/lab06_cube_from_latlong.h"
 #include "registry.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace public_lab06_cube_from_latlong {
+
 namespace {
 
 using namespace grading;
-using namespace lab06;
+using namespace lab06_cube;
 
 // Directions are compared by their unit vectors: float arithmetic is within 1e-6 of them.
 constexpr float kDirectionTolerance = 1e-4f;
@@ -225,3 +229,5 @@ GRADED_TEST(Lab06, FacePixelsLookTheirWay, 6) {
                           << likelyMistake(FacesSeen{panorama, faces});
     });
 }
+
+}  // namespace public_lab06_cube_from_latlong

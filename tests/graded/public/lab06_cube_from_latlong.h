@@ -28,7 +28,7 @@
 #include "student_cpp.h"
 #include "texture/conventions.h"
 
-namespace lab06 {
+namespace lab06_cube {
 
 using glm::vec3;
 using grading::str;
@@ -252,4 +252,4 @@ void checkFaces(const std::vector<Panorama>& panoramas, Check check) {
     }
 }
 
-}  // namespace lab06
+}  // namespace lab06_cube

@@ -26,6 +26,10 @@
 #include "scene/panels.h"
 #include "scene/sphere_scene.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace public_lab06_environment_mapping {
+
 namespace {
 
 using namespace grading;
@@ -286,3 +290,5 @@ GRADED_TEST(Lab06, ImageMirrorProbe, 1) {
 GRADED_TEST(Lab06, ImageMetal, 1) {
     expectViewMatchesReference("metal", "Blinn-Phong + ks * the environment at your reflectDirection (GL's cube map)");
 }
+
+}  // namespace public_lab06_environment_mapping

@@ -29,6 +29,10 @@
 #include "scene/panels.h"
 #include "scene/sphere_scene.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace public_lab07_bump_mapping {
+
 namespace {
 
 using namespace grading;
@@ -604,3 +608,5 @@ GRADED_TEST(Lab07, ImageSilhouette, 1) {
 GRADED_TEST(Lab07, ImageStrength, 1) {
     expectViewMatchesReference("strength", "the bump at kh kn times 0, 0.5, 1, 2 and 4 (0: flat shading)");
 }
+
+}  // namespace public_lab07_bump_mapping

@@ -21,6 +21,10 @@
 #include "public/lab07_tangents.h"
 #include "registry.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace public_lab07_tangents {
+
 namespace {
 
 using namespace grading;
@@ -227,3 +231,5 @@ GRADED_TEST(Lab07, ObjModelFrames, 2) {
                        "unit and perpendicular to N, around the axis where u grows (within half of one of "
                        "its 48 segments), w = +1 (its uvs are not mirrored)");
 }
+
+}  // namespace public_lab07_tangents

@@ -20,9 +20,13 @@
 #include "public/lab08_light_camera.h"
 #include "registry.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace public_lab08_light_camera {
+
 namespace {
 
-using namespace lab08;
+using namespace lab08_camera;
 using glm::dmat3;
 using glm::dvec2;
 using grading::str;
@@ -311,3 +315,5 @@ GRADED_TEST(Lab08, SceneFillsTheShadowMap, 2) {
                     "least " + str(float(100.0 * kMinFilledShare)) + " % of the shadow map.",
                     onNdcCorners(whyMapNotFilled), Cases::LabsOwn);
 }
+
+}  // namespace public_lab08_light_camera

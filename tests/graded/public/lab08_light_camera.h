@@ -30,7 +30,7 @@
 #include "harness.h"
 #include "student_cpp.h"
 
-namespace lab08 {
+namespace lab08_camera {
 
 using glm::dmat4;
 using glm::dvec3;
@@ -328,4 +328,4 @@ inline void expectEveryCase(Light light, const std::string& statement, const Rul
                       << example << "." << likelyMistake(CamerasSeen{light, cases, *got});
 }
 
-}  // namespace lab08
+}  // namespace lab08_camera

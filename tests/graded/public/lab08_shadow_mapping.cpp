@@ -29,6 +29,10 @@
 #include "render_pixels.h"
 #include "scene/panels.h"
 
+// Each file has a namespace of its own: the grader compiles its files in batches (a unity
+// build, tests/CMakeLists.txt), where file-local names would meet.
+namespace public_lab08_shadow_mapping {
+
 namespace {
 
 using namespace grading;
@@ -734,3 +738,5 @@ GRADED_TEST(Lab08, ImageSoft, 1) {
     expectViewMatchesReference("soft", "the spot light: hard, PCF and your PCSS with its umbra (本影) and penumbra (半影) "
                                        "marked, against the ray-traced area light");
 }
+
+}  // namespace public_lab08_shadow_mapping
