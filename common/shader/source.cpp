@@ -1,10 +1,11 @@
 #include "shader/source.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <optional>
-#include <regex>
+#include <string_view>
 #include <set>
 #include <sstream>
 
@@ -25,9 +26,102 @@ constexpr int kDefaultVersion = 110;
 // whatever #line said; only syntax errors carry the right one.
 constexpr long kLinesPerFile = 100000;
 
-const std::regex kVersionLine(R"(^\s*#\s*version\s+(\d+)\s*(\w*).*$)");
-const std::regex kIncludeLine(R"re(^\s*#\s*include\s+"([^"]+)"\s*(//.*)?$)re");
-const std::regex kAnyIncludeLine(R"(^\s*#\s*include\b.*$)");
+// A number of more digits than this is no line number or version (and would not fit an int).
+constexpr size_t kMaxDigits = 9;
+
+// Reads one line left to right, for the few fixed shapes of line below (a regular expression
+// library costs the build more than these few lines).
+class LineReader {
+public:
+    explicit LineReader(std::string_view line) : s_(line) {}
+    void skipSpace() {
+        while (!atEnd() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
+    }
+    // At least one space, then any more.
+    bool spaces() {
+        const size_t from = i_;
+        skipSpace();
+        return i_ > from;
+    }
+    bool literal(std::string_view word) {
+        if (s_.substr(i_, word.size()) != word) return false;
+        i_ += word.size();
+        return true;
+    }
+    // 1 to maxDigits decimal digits, and no more.
+    std::optional<std::string> digits(size_t maxDigits = kMaxDigits) {
+        size_t end = i_;
+        while (end < s_.size() && std::isdigit(static_cast<unsigned char>(s_[end]))) ++end;
+        if (end == i_ || end - i_ > maxDigits) return std::nullopt;
+        return take(end);
+    }
+    // Letters, digits and '_' (possibly none).
+    std::string word() {
+        size_t end = i_;
+        while (end < s_.size() && isWordChar(s_[end])) ++end;
+        return take(end);
+    }
+    // One or more characters before `close`, and `close` itself.
+    std::optional<std::string> before(char close) {
+        const size_t end = s_.find(close, i_);
+        if (end == std::string_view::npos || end == i_) return std::nullopt;
+        std::string text = take(end);
+        ++i_;
+        return text;
+    }
+    std::string rest() { return take(s_.size()); }
+    bool atEnd() const { return i_ >= s_.size(); }
+    bool atWordEnd() const { return atEnd() || !isWordChar(s_[i_]); }
+
+private:
+    static bool isWordChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+    std::string take(size_t end) {
+        std::string text(s_.substr(i_, end - i_));
+        i_ = end;
+        return text;
+    }
+    std::string_view s_;
+    size_t i_ = 0;
+};
+
+// Past `#directive` at the start of a line (spaces allowed around '#').
+bool directive(LineReader& r, std::string_view name) {
+    r.skipSpace();
+    if (!r.literal("#")) return false;
+    r.skipSpace();
+    return r.literal(name);
+}
+
+struct VersionLine {
+    int version;
+    std::string profile;  // "core", "es" or ""
+};
+// `#version 330 core`
+std::optional<VersionLine> versionLine(std::string_view line) {
+    LineReader r(line);
+    if (!directive(r, "version") || !r.spaces()) return std::nullopt;
+    const std::optional<std::string> number = r.digits();
+    if (!number) return std::nullopt;
+    r.skipSpace();
+    return VersionLine{std::stoi(*number), r.word()};
+}
+
+// `#include "name"`, optionally followed by a // comment: the name.
+std::optional<std::string> includeLine(std::string_view line) {
+    LineReader r(line);
+    if (!directive(r, "include") || !r.spaces() || !r.literal("\"")) return std::nullopt;
+    std::optional<std::string> name = r.before('"');
+    if (!name) return std::nullopt;
+    r.skipSpace();
+    if (!r.atEnd() && !r.literal("//")) return std::nullopt;
+    return name;
+}
+
+// Any other line that starts `#include`.
+bool anyIncludeLine(std::string_view line) {
+    LineReader r(line);
+    return directive(r, "include") && r.atWordEnd();
+}
 
 std::string absoluteNormal(const fs::path& p) { return fs::absolute(p).lexically_normal().string(); }
 
@@ -124,13 +218,12 @@ private:
         std::string line;
         for (int lineNo = 1; std::getline(lines, line); ++lineNo) {
             if (!line.empty() && line.back() == '\r') line.pop_back();  // CRLF files
-            std::smatch match;
-            if (std::regex_match(line, match, kVersionLine)) {
-                acceptVersion(index, lineNo, match);
+            if (const std::optional<VersionLine> version = versionLine(line)) {
+                acceptVersion(index, lineNo, *version);
                 emit(line);
-            } else if (std::regex_match(line, match, kIncludeLine)) {
-                include(index, lineNo, match[1]);
-            } else if (std::regex_match(line, kAnyIncludeLine)) {
+            } else if (const std::optional<std::string> name = includeLine(line)) {
+                include(index, lineNo, *name);
+            } else if (anyIncludeLine(line)) {
                 throw errorAt(path, lineNo, "malformed #include: write #include \"file.glsl\"");
             } else {
                 emit(line);
@@ -139,15 +232,14 @@ private:
         open_.pop_back();
     }
 
-    void acceptVersion(size_t index, int lineNo, const std::smatch& match) {
+    void acceptVersion(size_t index, int lineNo, const VersionLine& line) {
         const std::string& path = out_.files[index];
         if (index != 0)
             throw errorAt(path, lineNo, "#version belongs in the stage file (" +
                                             displayPath(out_.files[0]) +
                                             ") only; remove it from this included file");
         if (sawInclude_) throw errorAt(path, lineNo, "#version must come before any #include");
-        const int version = std::stoi(match[1]);
-        nextLineIsL_ = version >= kFirstVersionWithNewLineRule || match[2] == "es";
+        nextLineIsL_ = line.version >= kFirstVersionWithNewLineRule || line.profile == "es";
     }
 
     void include(size_t includerIndex, int lineNo, const std::string& name) {
@@ -227,20 +319,46 @@ private:
     bool nextLineIsL_ = kDefaultVersion >= kFirstVersionWithNewLineRule;
 };
 
-// Driver log formats: which capture holds the file index, the line and the message.
-struct LogFormat {
-    std::regex pattern;
-    int file, line, message;
-    int severity;  // 0: the message already starts with "error:"/"warning:"
+// A driver's log line: the file index, the line, the message; the severity where the message
+// does not start with "error:"/"warning:" itself.
+struct LogLine {
+    std::string file, line, message, severity;
 };
 
-const std::vector<LogFormat>& logFormats() {
-    static const std::vector<LogFormat> formats = {
-        {std::regex(R"(^(\d{1,9}):(\d{1,9})\(\d+\): (.*)$)"), 1, 2, 3, 0},         // Mesa
-        {std::regex(R"(^(\d{1,9})\((\d{1,9})\) : (.*)$)"), 1, 2, 3, 0},            // NVIDIA
-        {std::regex(R"(^(ERROR|WARNING): (\d{1,9}):(\d{1,9}): ?(.*)$)"), 2, 3, 4, 1},  // AMD, Intel
-    };
-    return formats;
+// Mesa: `0:12(5): error: ...`
+std::optional<LogLine> mesaLine(std::string_view text) {
+    LineReader r(text);
+    auto file = r.digits();
+    if (!file || !r.literal(":")) return std::nullopt;
+    auto line = r.digits();
+    if (!line || !r.literal("(") || !r.digits(std::string::npos) || !r.literal("): ")) return std::nullopt;
+    return LogLine{*file, *line, r.rest(), ""};
+}
+// NVIDIA: `0(12) : error C0000: ...`
+std::optional<LogLine> nvidiaLine(std::string_view text) {
+    LineReader r(text);
+    auto file = r.digits();
+    if (!file || !r.literal("(")) return std::nullopt;
+    auto line = r.digits();
+    if (!line || !r.literal(") : ")) return std::nullopt;
+    return LogLine{*file, *line, r.rest(), ""};
+}
+// AMD, Intel: `ERROR: 0:12: ...`
+std::optional<LogLine> severityFirstLine(std::string_view text) {
+    LineReader r(text);
+    std::string severity;
+    for (const char* s : {"ERROR", "WARNING"})
+        if (r.literal(s)) {
+            severity = s;
+            break;
+        }
+    if (severity.empty() || !r.literal(": ")) return std::nullopt;
+    auto file = r.digits();
+    if (!file || !r.literal(":")) return std::nullopt;
+    auto line = r.digits();
+    if (!line || !r.literal(":")) return std::nullopt;
+    r.literal(" ");
+    return LogLine{*file, *line, r.rest(), severity};
 }
 
 std::string lowercase(std::string s) {
@@ -248,19 +366,18 @@ std::string lowercase(std::string s) {
     return s;
 }
 
-std::optional<std::string> mapLine(const std::string& line, const std::vector<std::string>& files) {
-    for (const LogFormat& format : logFormats()) {
-        std::smatch m;
-        if (!std::regex_match(line, m, format.pattern)) continue;
-        size_t index = std::stoul(m[format.file]);
-        long lineNo = std::stol(m[format.line]);
+std::optional<std::string> mapLine(const std::string& text, const std::vector<std::string>& files) {
+    for (auto parse : {mesaLine, nvidiaLine, severityFirstLine}) {
+        const std::optional<LogLine> l = parse(text);
+        if (!l) continue;
+        size_t index = std::stoul(l->file);
+        long lineNo = std::stol(l->line);
         if (lineNo > kLinesPerFile) {  // the file is in the line number, see kLinesPerFile
             index = static_cast<size_t>(lineNo / kLinesPerFile);
             lineNo %= kLinesPerFile;
         }
         if (index >= files.size()) return std::nullopt;
-        std::string message = m[format.message];
-        if (format.severity) message = lowercase(m[format.severity]) + ": " + message;
+        const std::string message = l->severity.empty() ? l->message : lowercase(l->severity) + ": " + l->message;
         return displayPath(files[index]) + ":" + std::to_string(lineNo) + ": " + message;
     }
     return std::nullopt;

@@ -166,6 +166,7 @@ private:
 int runChild(int argc, char** argv, const Arguments& a) {
     // What a student's code started and left comes to this process, which reaps it (containment.cpp).
     prctl(PR_SET_CHILD_SUBREAPER, 1);
+    registerWithGoogleTest();
     ::testing::InitGoogleTest(&argc, argv);
     setConfig({a.labs.front(), a.submission, a.solution, a.out, a.recordReferences});
     startWorkerBeforeTests();

@@ -12,11 +12,12 @@ std::vector<GradedTestInfo>& tests() {
 constexpr const char* kSuitePrefix = "Lab";
 }  // namespace
 
-bool registerGradedTest(const char* suite, const char* name, int points, Visibility visibility, const char* file) {
+bool registerGradedTest(const char* suite, const char* name, int points, Visibility visibility, const char* file,
+                        int line, GradedTestFactory factory) {
     const std::string s = suite;
     if (s.rfind(kSuitePrefix, 0) != 0 || s.size() <= 3)
         throw std::logic_error("graded test suite '" + s + "' must be named LabNN");
-    GradedTestInfo test{s, name, std::stoi(s.substr(3)), points, visibility, file};
+    GradedTestInfo test{s, name, std::stoi(s.substr(3)), points, visibility, file, line, factory};
     auto& all = tests();
     const auto after = std::upper_bound(all.begin(), all.end(), test,
                                         [](const GradedTestInfo& a, const GradedTestInfo& b) { return a.file < b.file; });
@@ -31,6 +32,12 @@ std::vector<GradedTestInfo> gradedTestsOfLab(int lab) {
     for (const auto& t : tests())
         if (t.lab == lab) result.push_back(t);
     return result;
+}
+
+void registerWithGoogleTest() {
+    for (const GradedTestInfo& t : tests())
+        if (t.factory)
+            ::testing::RegisterTest(t.suite.c_str(), t.name.c_str(), nullptr, nullptr, t.file.c_str(), t.line, t.factory);
 }
 
 std::vector<int> gradedLabs() {

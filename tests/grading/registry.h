@@ -21,23 +21,32 @@ namespace grading {
 
 enum class Visibility { Hidden, Public };
 
+// Makes a graded test's GoogleTest object (the body GRADED_TEST defines).
+using GradedTestFactory = ::testing::Test* (*)();
+
 struct GradedTestInfo {
     std::string suite;  // "Lab01"
     std::string name;   // "NoLightFromBehind"
     int lab = 0;        // 1
     int points = 0;
     Visibility visibility = Visibility::Hidden;
-    std::string file;   // the source file it is defined in
+    std::string file;   // the source file it is defined in, and the line
+    int line = 0;
+    GradedTestFactory factory = nullptr;  // none: known to the registry only (unit tests)
     std::string fullName() const { return suite + "." + name; }
 };
 
 // `file` orders the tests (then the order within the file), whatever order the linker
 // put the files' registrations in.
 bool registerGradedTest(const char* suite, const char* name, int points, Visibility visibility,
-                        const char* file = "");
+                        const char* file = "", int line = 0, GradedTestFactory factory = nullptr);
 const std::vector<GradedTestInfo>& gradedTests();  // by file, then in registration order
 std::vector<GradedTestInfo> gradedTestsOfLab(int lab);
 std::vector<int> gradedLabs();  // lab numbers that have tests, ascending
+// Hands every graded test with a body to GoogleTest, in gradedTests()' order, which is then
+// the order they run in: a time-out in one decides what the later ones of its lab say. Once,
+// before RUN_ALL_TESTS().
+void registerWithGoogleTest();
 
 }  // namespace grading
 
@@ -47,7 +56,14 @@ std::vector<int> gradedLabs();  // lab numbers that have tests, ascending
 #define GRADED_TEST_VISIBILITY ::grading::Visibility::Hidden
 #endif
 
+// A GoogleTest test, registered with GoogleTest by registerWithGoogleTest() (not by TEST(),
+// whose order is the linker's).
 #define GRADED_TEST(Suite, Name, Points)                                                              \
-    static const bool kGraded_##Suite##_##Name =                                                      \
-        ::grading::registerGradedTest(#Suite, #Name, Points, GRADED_TEST_VISIBILITY, __FILE__);       \
-    TEST(Suite, Name)
+    class GradedTest_##Suite##_##Name : public ::testing::Test {                                      \
+    public:                                                                                           \
+        void TestBody() override;                                                                     \
+    };                                                                                                \
+    static const bool kGraded_##Suite##_##Name = ::grading::registerGradedTest(                      \
+        #Suite, #Name, Points, GRADED_TEST_VISIBILITY, __FILE__, __LINE__,                            \
+        []() -> ::testing::Test* { return new GradedTest_##Suite##_##Name; });                        \
+    void GradedTest_##Suite##_##Name::TestBody()

@@ -22,7 +22,6 @@ protected:
     sandbox::testing::TempDir elsewhere_;
 };
 
-}  // namespace
 
 TEST_F(ShaderOverrides, IncludeOfAnOverriddenFileReadsTheOverride) {
     root_.write("01_lab/student.glsl", "float answer() { return 0.0; }  // starter\n");
@@ -70,3 +69,5 @@ TEST_F(ShaderOverrides, AMissingOverriddenIncludeIsAnErrorNotTheProjectFile) {
         EXPECT_NE(std::string(e.what()).find("student.glsl"), std::string::npos) << e.what();
     }
 }
+
+}  // namespace

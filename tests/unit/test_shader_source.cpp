@@ -175,6 +175,21 @@ TEST_F(ShaderSourceTest, MalformedIncludeNamesTheLine) {
     EXPECT_EQ(errorOf(stage).rfind(stage + ":3: malformed #include", 0), 0u) << errorOf(stage);
 }
 
+TEST_F(ShaderSourceTest, IncludeLineShapes) {
+    write("b.glsl", "float b;\n");
+    // Spaces around '#', a trailing comment, a CRLF ending: still an include.
+    const std::string spaced = write("a.frag", "#version 330 core\n  #  include   \"b.glsl\"  // why\r\n");
+    EXPECT_EQ(preprocess(spaced).files.size(), 2u);
+    // No space before the name, text after it, an empty name: malformed, at their line.
+    for (const char* line : {"#include\"b.glsl\"", "#include \"b.glsl\" float", "#include \"\""}) {
+        const std::string stage = write("c.frag", std::string("#version 330 core\n") + line + "\n");
+        EXPECT_EQ(errorOf(stage).rfind(stage + ":2: malformed #include", 0), 0u) << line << ": " << errorOf(stage);
+    }
+    // A longer word is no #include: left for the GLSL compiler.
+    const std::string other = write("d.frag", "#version 330 core\n#includes \"b.glsl\"\n");
+    EXPECT_EQ(preprocess(other).files.size(), 1u);
+}
+
 TEST_F(ShaderSourceTest, VersionStaysTheFirstLine) {
     const std::string stage = write("a.frag", "#version 330 core\n#include \"b.glsl\"\nvoid main() {}\n");
     write("b.glsl", "float b;\n");
@@ -215,6 +230,13 @@ TEST_F(ShaderSourceTest, LineDirectivesFollowTheOldRuleBeforeGlsl330) {
     EXPECT_EQ(mappedMarker(source, "MARK_STAGE", false), p.stage + ":5: error: here");
     EXPECT_EQ(mappedMarker(source, "MARK_LIB", false), p.lib + ":4: error: here");
     EXPECT_EQ(mappedMarker(source, "MARK_INNER", false), p.inner + ":7: error: here");
+}
+
+TEST_F(ShaderSourceTest, LineDirectivesFollowTheNewRuleInGlslEs) {
+    const MarkedProgram p = writeMarked("#version 300 es");
+    const ShaderSource source = preprocess(p.stage);
+    EXPECT_EQ(mappedMarker(source, "MARK_STAGE"), p.stage + ":5: error: here");
+    EXPECT_EQ(mappedMarker(source, "MARK_INNER"), p.inner + ":7: error: here");
 }
 
 TEST_F(ShaderSourceTest, MapLogFindsTheFileWhenMesaSaysSourceZero) {
