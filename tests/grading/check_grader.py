@@ -27,6 +27,7 @@ import argparse
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -216,8 +217,12 @@ def main():
             continue
         check_mistake_patch(args, mistake, os.path.join(work, mistake.lab, mistake.name))
 
-    print(f"{len(failures)} failed" if failures else "grader checks passed")
-    return 1 if failures else 0
+    if failures:
+        print(f"{len(failures)} failed; the grader's outputs are kept in {work}")
+        return 1
+    shutil.rmtree(work, ignore_errors=True)
+    print("grader checks passed")
+    return 0
 
 
 if __name__ == "__main__":
