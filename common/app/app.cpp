@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <deque>
 #include <iostream>
+#include <utility>
 
 #include "app/timing.h"
 #include "core/error.h"
@@ -16,6 +17,8 @@ namespace {
 using timing::Clock;
 using timing::median;
 using timing::msSince;
+
+int gCoveredColumns = 0;  // coveredColumns(): set only by a ScopedCover
 
 std::string joinViewNames(const std::vector<View>& views) {
     std::string names;
@@ -76,6 +79,10 @@ Image App::readScreen() const {
 std::string App::outputPath(const View& view) const {
     return options_.out.empty() ? options_.outDir + "/" + view.name + ".png" : options_.out;
 }
+
+int coveredColumns() { return gCoveredColumns; }
+ScopedCover::ScopedCover(int columns) : previous_(std::exchange(gCoveredColumns, columns)) {}
+ScopedCover::~ScopedCover() { gCoveredColumns = previous_; }
 
 void App::renderFrame(Lab& lab, const View& view) {
     bindScreen();

@@ -101,6 +101,23 @@ private:
     int reloads_ = 0;  // programs rebuilt from changed files
 };
 
+// The columns x < coveredColumns() of the screen (framebuffer pixels) that the window's opaque
+// panel covers in the frame being drawn; 0 headless, with the panel hidden, and in a frame that
+// is saved. Nothing drawn there is seen, so forEachPanel (scene/panels.h) scissors it away:
+// llvmpipe would shade every fragment there only for the panel to cover it.
+int coveredColumns();
+// Makes coveredColumns() `columns` while it lives: the window loop, around a frame it only shows.
+class ScopedCover {
+public:
+    explicit ScopedCover(int columns);
+    ~ScopedCover();
+    ScopedCover(const ScopedCover&) = delete;
+    ScopedCover& operator=(const ScopedCover&) = delete;
+
+private:
+    int previous_;
+};
+
 // Renders views of a lab headlessly with the current context and returns them (bottom row
 // first), in the order asked: for tests, the grader and the figures. `sets` are --set
 // assignments. Throws like runLab would (UsageError for an unknown view or parameter,

@@ -97,6 +97,7 @@ PanelRequests Panel::draw(const PanelModel& model, Params& params) {
     PanelRequests requests;
     widgetRects_.str("");
     panelList_ = nullptr;
+    coveredColumns_ = 0;  // until the panel's window is copied onto the screen
     if (visible_) drawPanel(model, params, requests);
     if (visible_ && ++visibleFrames_ == kLayoutSettledFrames) {
         if (const char* path = std::getenv("SANDBOX_PANEL_WIDGETS"); path && *path) std::ofstream(path) << widgetRects_.str();
@@ -194,6 +195,7 @@ void Panel::renderPanelFromCache(const ImDrawData& all) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, cache_->id());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target));
     glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    coveredColumns_ = x0 == 0 && y0 == 0 && y1 == height ? x1 : 0;
     glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
     glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
     if (scissor) glEnable(GL_SCISSOR_TEST);

@@ -71,6 +71,9 @@ public:
     PanelRequests draw(const PanelModel& model, Params& params);
 
     bool visible() const { return visible_; }
+    // The columns at the window's left (framebuffer pixels) that the panel's opaque window
+    // covered from top to bottom in the last frame, while it is still shown; else 0.
+    int coveredColumns() const { return visible_ ? coveredColumns_ : 0; }
     void toggle() { visible_ = !visible_; }
     // ImGui uses the mouse (the camera must not move) or is taking text (keys are not ours).
     bool wantsMouse() const;
@@ -95,6 +98,7 @@ private:
     } panelRect_{};
     std::unique_ptr<Framebuffer> cache_;
     std::string cachedSignature_;  // what cache_ holds (signature() in panel.cpp)
+    int coveredColumns_ = 0;
 };
 
 }  // namespace sandbox

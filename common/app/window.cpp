@@ -400,6 +400,9 @@ void WindowLoop::run() {
         updateOverlay();
         const auto startRender = Clock::now();
         if (overlay_.empty()) {
+            // A frame that is saved draws what the panel covers too (no saved picture shows the panel).
+            const bool saved = screenshot_ || (app_.options_.frames > 0 && app_.frame_ + 1 >= app_.options_.frames);
+            const ScopedCover cover(panel_ && !saved ? panel_->coveredColumns() : 0);
             app_.renderFrame(lab_, views_[current_]);
         } else {
             overlay_.draw(app_.width_, app_.height_, panel_ && panel_->visible() ? int(Panel::kWidth) : 0);

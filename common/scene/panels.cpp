@@ -1,8 +1,10 @@
 #include "scene/panels.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
+#include "app/app.h"
 #include "gl/gl.h"
 
 namespace sandbox::scene {
@@ -35,10 +37,13 @@ void forEachPanel(const PanelLayout& layout, int screenWidth, int screenHeight, 
     glClearColor(clear.r, clear.g, clear.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_SCISSOR_TEST);
+    const int covered = coveredColumns();
     for (int i = 0; i < layout.count(); ++i) {
         const Panel p = panelAt(layout, screenWidth, screenHeight, i);
         glViewport(p.x, p.y, p.width, p.height);
-        glScissor(p.x, p.y, p.width, p.height);
+        // Only the part the window's panel leaves seen; the viewport, so the picture, is the whole panel's.
+        const int seenX = std::max(p.x, covered);
+        glScissor(seenX, p.y, std::max(0, p.x + p.width - seenX), p.height);
         draw(i, p);
     }
     glDisable(GL_SCISSOR_TEST);
