@@ -46,6 +46,12 @@ sandbox::MeshData makeWall() {
     return wall;
 }
 
+// One white texel: kd and ka as they are. Nearest: every filter reads it alike, and llvmpipe
+// then skips a mipmapped lookup's level of detail and its eight texel reads per fragment.
+sandbox::Texture2D whiteTexture() {
+    return sandbox::Texture2D(sandbox::Image(1, 1, kWhite), {sandbox::TextureWrap::Repeat, sandbox::TextureFilter::Nearest});
+}
+
 sandbox::MeshData makeSphere(int segments, int rings) {
     sandbox::MeshData sphere = sandbox::makeUVSphere(kSphereRadius, segments, rings);
     for (glm::vec2& uv : sphere.uvs) uv *= kSphereTiles;
@@ -101,8 +107,8 @@ BumpInputs::BumpInputs(const sandbox::Params& params, const TangentsFunction& ta
     : wallData(withTangents(makeWall(), tangents)),
       frameSphereData(withTangents(makeSphere(kFrameSphereSegments, kFrameSphereRings), tangents)),
       height(sandbox::makeBricksHeight(kHeightMapSize, kBricks)),
-      white(sandbox::Image(1, 1, kWhite)),
-      albedo(userImageOr(params.getString(kTextureParam), [&] { return sandbox::Texture2D(sandbox::Image(1, 1, kWhite)); })),
+      white(whiteTexture()),
+      albedo(userImageOr(params.getString(kTextureParam), whiteTexture)),
       normalMap(userImageOr(params.getString(kNormalMapParam), [&] { return bake(height); })),
       userAlbedo(!params.getString(kTextureParam).empty()),
       userNormalMap(!params.getString(kNormalMapParam).empty()),
