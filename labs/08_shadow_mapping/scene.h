@@ -69,7 +69,7 @@ inline constexpr float kSpotIntensity = 24.0f;
 inline constexpr float kDefaultLightSize = 0.6f;
 
 // ---- the shadow map (pass 1, 阴影图生成阶段): the depth of the scene from the light, a
-// --set map_size square, 24-bit depth, nearest, clamp to border (depth 1 outside: lit).
+// --set map_size square, 32-bit float depth, nearest, clamp to border (depth 1 outside: lit).
 inline constexpr int kDefaultMapSize = 2048;
 // The bias (--set bias, in shadow-map depth, [0, 1]) and the slope-scaled bias (--set
 // slope_bias, times tan of the angle between n and l): slopeScaledBias() in the student's file.

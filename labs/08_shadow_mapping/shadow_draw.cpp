@@ -107,7 +107,10 @@ const sandbox::DepthMap& ShadowDraw::map(const LightCamera& light, int size) {
     const glm::mat4 camera = light.projection * light.view;
     auto found = maps_.find(size);
     if (found != maps_.end() && mapLights_[size] == camera) return found->second;
-    if (found == maps_.end()) found = maps_.emplace(size, sandbox::DepthMap(size, size)).first;
+    // 32-bit float depth: llvmpipe reads it as it is, while each of PCF's and PCSS's many
+    // lookups of a 24-bit map unpacks it (the same shadows: a step of 2^-24 either way near 1).
+    if (found == maps_.end())
+        found = maps_.emplace(size, sandbox::DepthMap(size, size, sandbox::DepthPrecision::Depth32F)).first;
     found->second.bind();
     glDisable(GL_SCISSOR_TEST);
     glClear(GL_DEPTH_BUFFER_BIT);
