@@ -65,6 +65,20 @@ GpuMesh::GpuMesh(const MeshData& mesh) {
 
 GpuMesh::~GpuMesh() { release(); }
 
+void GpuMesh::setIndices(const std::vector<uint32_t>& indices) {
+    if (indices.size() % 3 != 0)
+        throw std::invalid_argument("GpuMesh::setIndices: " + std::to_string(indices.size()) + " indices are not whole triangles");
+    for (const uint32_t i : indices)
+        if (i >= vertexCount_)
+            throw std::invalid_argument("GpuMesh::setIndices: index " + std::to_string(i) + " of " +
+                                        std::to_string(vertexCount_) + " vertices");
+    glBindVertexArray(vertexArray_);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indexBuffer_);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, byteSize(indices), indices.data(), GL_STATIC_DRAW);
+    glBindVertexArray(0);
+    indexCount_ = indices.size();
+}
+
 // The members start at 0 (owning nothing), so moving is assigning.
 GpuMesh::GpuMesh(GpuMesh&& other) noexcept { *this = std::move(other); }
 

@@ -1,6 +1,8 @@
 #pragma once
 // A MeshData uploaded to the GPU: one vertex array object with its buffers.
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "geometry/mesh.h"
 #include "gl/gl.h"
@@ -32,6 +34,9 @@ public:
     // Draws vertices 2k and 2k + 1 as one line each, the indices unused (e.g. tangent frames).
     void drawLines() const;
     size_t indexCount() const { return indexCount_; }
+    // Replaces the triangles (e.g. with a subset of them): indices of the vertices uploaded.
+    // Throws std::invalid_argument for a count that is not a multiple of 3 or an index out of range.
+    void setIndices(const std::vector<uint32_t>& indices);
 
 private:
     void release();

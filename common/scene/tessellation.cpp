@@ -35,10 +35,10 @@ int sphereSegmentsFor(float radiusPixels, int maxSegments) {
     return std::min(stepped, maxSegments);
 }
 
-const GpuMesh& MeshLevels::forRadius(float radiusPixels) const {
+const CulledMesh& MeshLevels::levelFor(float radiusPixels) const {
     const int segments = sphereSegmentsFor(radiusPixels, maxSegments_);
     auto found = bySegments_.find(segments);
-    if (found == bySegments_.end()) found = bySegments_.emplace(segments, GpuMesh(make_(segments))).first;
+    if (found == bySegments_.end()) found = bySegments_.emplace(segments, CulledMesh(make_(segments))).first;
     return found->second;
 }
 

@@ -16,6 +16,7 @@
 
 #include "geometry/gpu_mesh.h"
 #include "geometry/mesh.h"
+#include "scene/culled_mesh.h"
 
 namespace sandbox::scene {
 
@@ -45,12 +46,14 @@ public:
     using Make = std::function<MeshData(int segments)>;
     MeshLevels(int maxSegments, Make make) : maxSegments_(maxSegments), make_(std::move(make)) {}
     // The mesh for a shape radiusPixels wide on the screen (onScreenRadius of its bounding sphere).
-    const GpuMesh& forRadius(float radiusPixels) const;
+    const GpuMesh& forRadius(float radiusPixels) const { return levelFor(radiusPixels).whole(); }
+    // The same, to be drawn with only its triangles in view (CulledMesh::visibleThrough).
+    const CulledMesh& levelFor(float radiusPixels) const;
 
 private:
     int maxSegments_;
     Make make_;
-    mutable std::map<int, GpuMesh> bySegments_;
+    mutable std::map<int, CulledMesh> bySegments_;
 };
 
 // Unit spheres: makeUVSphere(1, segments, segments / 2).
