@@ -15,6 +15,7 @@ using sandbox::scene::setIfUsed;
 // Texture units of the surface shaders' samplers.
 constexpr int kHeightUnit = 0, kNormalMapUnit = 1, kAlbedoUnit = 2;
 constexpr const char* kSurfaceVertex = "07_bump_mapping/surface.vert";
+constexpr int kPointsWidth = 512;  // texels a row of displaced.vert's picture holds, a vertex each
 constexpr const char* kBumpedFragment = "07_bump_mapping/bumped.frag";
 
 void bindTexture(const sandbox::Program& program, const char* sampler, const sandbox::Texture2D* texture, int unit) {
@@ -30,7 +31,7 @@ BumpDraw::BumpDraw(sandbox::App& app, const sandbox::Program& bumped, const sand
       bumped_(bumped),
       flat_(app.loadProgram(kSurfaceVertex, "07_bump_mapping/flat.frag")),
       normalMapped_(app.loadProgram(kSurfaceVertex, "07_bump_mapping/normal_mapped.frag")),
-      displaced_(app.loadProgram("07_bump_mapping/displaced.vert", kBumpedFragment)),
+      displaced_(app.loadProgram("07_bump_mapping/displaced.vert", "07_bump_mapping/displaced.frag")),
       frame_(app.loadProgram("07_bump_mapping/frame.vert", "07_bump_mapping/frame.frag")),
       bake_(app.loadProgram("common/panel.vert", "07_bump_mapping/normal_bake.frag")),
       meshes_(meshes),
@@ -62,7 +63,6 @@ void BumpDraw::surface(const sandbox::GpuMesh& mesh, const glm::mat4& model, con
                        const sandbox::scene::Lighting& lighting) const {
     const sandbox::Program& program = look.surface == Surface::Flat           ? flat_
                                       : look.surface == Surface::NormalMapped ? normalMapped_
-                                      : look.surface == Surface::Displaced    ? displaced_
                                                                               : bumped_;
     program.use();
     bindTexture(program, "uHeight", look.height, kHeightUnit);
@@ -72,6 +72,44 @@ void BumpDraw::surface(const sandbox::GpuMesh& mesh, const glm::mat4& model, con
     setIfUsed(program, "uKn", kKn * look.knScale);
     setIfUsed(program, "uShowNormals", look.showNormals);
     sandbox::scene::drawLitMesh({program, meshes_, camera, panel.aspect(), lighting}, mesh, model);
+}
+
+const sandbox::scene::CulledMesh& BumpDraw::movedMesh(const sandbox::scene::CulledMesh& mesh,
+                                                       const sandbox::Texture2D& height, float kn) const {
+    if (moved_ && moved_->from == &mesh && moved_->height == &height && moved_->movedWith == displaced_.id() &&
+        moved_->kn == kn)
+        return moved_->mesh;
+    // Drawn between a panel's draws: its viewport and scissor are put back afterwards.
+    GLint viewport[4], scissor[4];
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    glGetIntegerv(GL_SCISSOR_BOX, scissor);
+    const GLboolean scissored = glIsEnabled(GL_SCISSOR_TEST);
+    const int count = int(mesh.data().vertexCount()), rows = (count + kPointsWidth - 1) / kPointsWidth;
+    const sandbox::Framebuffer target(kPointsWidth, rows, sandbox::ColorFormat::RGBA32F, sandbox::DepthAttachment::None);
+    target.bind();
+    glDisable(GL_SCISSOR_TEST);
+    displaced_.use();
+    bindTexture(displaced_, "uHeight", &height, kHeightUnit);
+    setIfUsed(displaced_, "uKn", kn);
+    setIfUsed(displaced_, "uPointsSize", glm::vec2(kPointsWidth, rows));
+    sandbox::scene::setModel(displaced_, glm::mat4(1.0f));
+    mesh.vertices().drawPoints();
+    const sandbox::ImageF positions = target.readColorFloat();
+    app_.bindScreen();
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    glScissor(scissor[0], scissor[1], scissor[2], scissor[3]);
+    if (scissored) glEnable(GL_SCISSOR_TEST);
+    sandbox::MeshData data = mesh.data();
+    for (int k = 0; k < count; ++k) data.positions[size_t(k)] = glm::vec3(positions.at(k % kPointsWidth, k / kPointsWidth));
+    moved_.emplace(Moved{&mesh, &height, displaced_.id(), kn, sandbox::scene::CulledMesh(std::move(data))});
+    return moved_->mesh;
+}
+
+void BumpDraw::displaced(const sandbox::scene::CulledMesh& mesh, const Look& look, const sandbox::OrbitCamera& camera,
+                         const sandbox::scene::Panel& panel, const sandbox::scene::Lighting& lighting) const {
+    const sandbox::scene::CulledMesh& moved = movedMesh(mesh, *look.height, kKn * look.knScale);
+    const glm::mat4 clipFromWorld = sandbox::scene::fittedProjection(camera.lens(), panel.aspect()) * camera.view();
+    surface(moved.visibleThrough(clipFromWorld, {panel.width, panel.height}), glm::mat4(1.0f), look, camera, panel, lighting);
 }
 
 void BumpDraw::frames(const sandbox::GpuMesh& lines, const glm::mat4& model, const sandbox::OrbitCamera& camera,

@@ -2,11 +2,14 @@
 // Lab 07's draws: a surface shaded flat, bump-mapped, normal-mapped or displaced (surface.glsl
 // and the fragment shaders that call the student's bump_mapping.glsl), its tangent frames as
 // lines, a texture as a picture, and the bake that turns the height map into a normal map.
+#include <optional>
+
 #include <glm/glm.hpp>
 
 #include "app/app.h"
 #include "camera/camera.h"
 #include "geometry/gpu_mesh.h"
+#include "scene/culled_mesh.h"
 #include "scene/lighting.h"
 #include "scene/panels.h"
 #include "scene/picture.h"
@@ -19,7 +22,6 @@ enum class Surface {
     Flat,          // the interpolated normal (flat.frag)
     Bumped,        // bumpNormal() from the height map (bumped.frag, the lab's lit program)
     NormalMapped,  // decodeNormal() of the normal map (normal_mapped.frag)
-    Displaced,     // moved by displacedPosition(), shaded as Bumped (displaced.vert + bumped.frag)
 };
 
 // How one surface is drawn: with which textures and which strength.
@@ -48,6 +50,12 @@ public:
     void surface(const sandbox::GpuMesh& mesh, const glm::mat4& model, const Look& look,
                  const sandbox::OrbitCamera& camera, const sandbox::scene::Panel& panel,
                  const sandbox::scene::Lighting& lighting) const;
+    // `mesh` (world space) with every vertex moved by displacedPosition() at `look`'s strength,
+    // shaded as Bumped. The moved vertices are made by displaced.vert when first drawn, and again
+    // only when its program was rebuilt or the strength changed; only the triangles that can show
+    // are drawn (scene/culled_mesh.h).
+    void displaced(const sandbox::scene::CulledMesh& mesh, const Look& look, const sandbox::OrbitCamera& camera,
+                   const sandbox::scene::Panel& panel, const sandbox::scene::Lighting& lighting) const;
     // Lines made by frameLines() (bump_inputs.h), over what is drawn.
     void frames(const sandbox::GpuMesh& lines, const glm::mat4& model, const sandbox::OrbitCamera& camera,
                 const sandbox::scene::Panel& panel) const;
@@ -61,6 +69,17 @@ private:
     sandbox::scene::PictureDraw picture_;
     sandbox::ScreenTriangle screen_;
     mutable GLuint bakedWith_ = 0;  // the bake program's GL name at the last bake
+    // What displaced() drew last: `from` moved by the program `movedWith` over `height` at kn.
+    struct Moved {
+        const sandbox::scene::CulledMesh* from;
+        const sandbox::Texture2D* height;
+        GLuint movedWith;
+        float kn;
+        sandbox::scene::CulledMesh mesh;
+    };
+    mutable std::optional<Moved> moved_;
+    const sandbox::scene::CulledMesh& movedMesh(const sandbox::scene::CulledMesh& mesh, const sandbox::Texture2D& height,
+                                                float kn) const;
 };
 
 }  // namespace bump_mapping

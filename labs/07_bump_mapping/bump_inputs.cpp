@@ -114,10 +114,10 @@ BumpInputs::BumpInputs(const sandbox::Params& params, const TangentsFunction& ta
       userNormalMap(!params.getString(kNormalMapParam).empty()),
       wall(wallData),
       smallSphere(withTangents(makeSphere(kSmallSphereSegments, kSmallSphereRings), tangents)),
-      fineSphere(withTangents(makeSphere(kFineSphereSegments, kFineSphereRings), tangents)),
       frameSphere(frameSphereData),
       wallFrames(frameLines(wallData, kFrameLength, wallData.positions.size())),
       sphereFrames(frameLines(frameSphereData, kFrameLength, frameSphereData.positions.size())),
+      fineSphere(withTangents(makeSphere(kFineSphereSegments, kFineSphereRings), tangents)),
       spheres_(kFineSphereSegments, [tangents](int segments) { return withTangents(makeSphere(segments, segments / 2), tangents); }) {
     const std::string& modelPath = params.getString(kModelParam);
     if (!modelPath.empty()) model.emplace(loadModel(modelPath, tangents));
@@ -125,8 +125,9 @@ BumpInputs::BumpInputs(const sandbox::Params& params, const TangentsFunction& ta
 
 const sandbox::GpuMesh& BumpInputs::sphereFor(const sandbox::OrbitCamera& camera, const sandbox::scene::Panel& panel) const {
     const glm::mat4 projection = sandbox::scene::fittedProjection(camera.lens(), panel.aspect());
-    return spheres_.forRadius(sandbox::scene::onScreenRadius(glm::vec3(0.0f), kSphereRadius, camera.view(), projection,
-                                                             sandbox::scene::viewportHeight()));
+    const sandbox::scene::CulledMesh& level = spheres_.levelFor(sandbox::scene::onScreenRadius(
+        glm::vec3(0.0f), kSphereRadius, camera.view(), projection, sandbox::scene::viewportHeight()));
+    return level.visibleThrough(projection * camera.view(), {panel.width, panel.height});
 }
 
 }  // namespace bump_mapping

@@ -12,6 +12,7 @@
 #include "app/params.h"
 #include "camera/camera.h"
 #include "geometry/gpu_mesh.h"
+#include "scene/culled_mesh.h"
 #include "scene/panels.h"
 #include "scene/tessellation.h"
 #include "texture/texture.h"
@@ -56,11 +57,12 @@ struct BumpInputs {
     // normal map baked from the height map.
     sandbox::Texture2D albedo, normalMap;
     bool userAlbedo, userNormalMap;
-    sandbox::GpuMesh wall, smallSphere, fineSphere, frameSphere, wallFrames, sphereFrames;
+    sandbox::GpuMesh wall, smallSphere, frameSphere, wallFrames, sphereFrames;
+    sandbox::scene::CulledMesh fineSphere;  // displaced: drawn with only its triangles in view
     std::optional<UserModel> model;
 
     // The bumped sphere tessellated for its size in the panel (its viewport set), with the
-    // tangents of `tangents`.
+    // tangents of `tangents`, with only its triangles in view (model: the identity).
     const sandbox::GpuMesh& sphereFor(const sandbox::OrbitCamera& camera, const sandbox::scene::Panel& panel) const;
 
 private:

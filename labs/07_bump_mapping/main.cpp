@@ -88,9 +88,8 @@ protected:
             } else if (view.name == "normal_map") {
                 drawNormalMapPanel(i, camera, p, lighting);
             } else if (view.name == "displacement" || view.name == "silhouette") {
-                Look look = bumped;
-                if (i == 1) look.surface = Surface::Displaced;  // the fine sphere: its vertices move
-                d.surface(i == 1 ? in.fineSphere : in.sphereFor(camera, p), identity, look, camera, p, lighting);
+                if (i == 0) return d.surface(in.sphereFor(camera, p), identity, bumped, camera, p, lighting);
+                d.displaced(in.fineSphere, bumped, camera, p, lighting);  // the fine sphere: its vertices move
             } else if (view.name == "strength") {
                 Look look = bumped;
                 look.knScale = kStrengthScales[size_t(i)];

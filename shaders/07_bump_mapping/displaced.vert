@@ -1,4 +1,5 @@
 #version 330 core
-// Lab 07: the surface moved along its normal by the height map (displacement mapping).
+// Lab 07: each vertex moved along its normal by the height map (displacement mapping), drawn as
+// one point that keeps where it moved to (surface.glsl).
 #define DISPLACED
 #include "07_bump_mapping/surface.glsl"

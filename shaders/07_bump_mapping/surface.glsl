@@ -2,6 +2,9 @@
 // with the texture coordinates and the tangent. With DISPLACED defined (displaced.vert) the
 // vertex first moves along its normal by the height there, your displacedPosition(). The
 // fragment shader gets the point, the normal and the tangent in WORLD space, uv in texture space.
+// displaced.vert does not draw the surface: it moves each vertex once per height map and
+// strength, drawn as one point on a texel of a float picture that keeps its WORLD-space
+// position (bump_draw.cpp), and the moved mesh is drawn with surface.vert, frame after frame.
 layout(location = 0) in vec3 aPosition;  // object space
 layout(location = 1) in vec3 aNormal;    // object space, unit length
 layout(location = 2) in vec2 aUv;        // texture space
@@ -21,6 +24,7 @@ out vec4 vWorldTangent;  // xyz world space, w the handedness
 #include "07_bump_mapping/bump_mapping.glsl"
 uniform sampler2D uHeight;
 uniform float uKn;
+uniform vec2 uPointsSize;  // the float picture's texels: vertex k on texel (k % width, k / width)
 #endif
 
 void main() {
@@ -34,5 +38,11 @@ void main() {
     vUv = aUv;
     // A tangent lies in the surface, so it moves with the model matrix, not the normal matrix.
     vWorldTangent = vec4(mat3(uModel) * aTangent.xyz, aTangent.w);
+#ifdef DISPLACED
+    int width = int(uPointsSize.x);
+    vec2 texel = vec2(gl_VertexID % width, gl_VertexID / width) + 0.5;  // its centre
+    gl_Position = vec4(texel / uPointsSize * 2.0 - 1.0, 0.0, 1.0);
+#else
     gl_Position = uProjection * uView * world;
+#endif
 }
