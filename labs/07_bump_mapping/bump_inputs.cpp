@@ -10,7 +10,15 @@
 #include "scene.h"
 #include "scene/camera_uniforms.h"
 #include "scene/user_model.h"
+#include "tangents.h"
 #include "texture/procedural.h"
+
+// The lab program links the student's tangents.cpp; the grader links this lab without it.
+// Weak, so that both link: where no definition is linked, the reference is used.
+[[gnu::weak]] std::vector<glm::vec4> computeTangents(const std::vector<glm::vec3>& positions,
+                                                     const std::vector<glm::vec3>& normals,
+                                                     const std::vector<glm::vec2>& uvs,
+                                                     const std::vector<std::uint32_t>& indices);
 
 namespace bump_mapping {
 namespace {
@@ -72,6 +80,11 @@ UserModel loadModel(const std::string& path, const TangentsFunction& tangents) {
 }
 
 }  // namespace
+
+TangentsFunction tangentsFunction(bool solution) {
+    if (solution || !computeTangents) return referenceComputeTangents;
+    return computeTangents;
+}
 
 void declareInputParams(sandbox::Params& params) {
     params.declare(kModelParam, std::string(), "normal_map, tangent_frame: an OBJ file (with uvs and normals) instead of the sphere");

@@ -28,6 +28,9 @@ void declareInputParams(sandbox::Params& params);
 using TangentsFunction = std::function<std::vector<glm::vec4>(
     const std::vector<glm::vec3>&, const std::vector<glm::vec3>&, const std::vector<glm::vec2>&,
     const std::vector<std::uint32_t>&)>;
+// The student's computeTangents (tangents.cpp), or with `solution` or where it is not linked
+// (the grader builds the student's C++ on its own) the reference.
+TangentsFunction tangentsFunction(bool solution);
 // Makes the tangent-space normal map of a height map (the lab's bake, bump_draw.h).
 using NormalMapBake = std::function<sandbox::Texture2D(const sandbox::Texture2D& height)>;
 

@@ -11,25 +11,11 @@
 #include "bump_inputs.h"
 #include "scene.h"
 #include "scene/shading_lab.h"
-#include "tangents.h"
-
-// The lab program links the student's tangents.cpp; the grader links this lab without it (it
-// builds the student's C++ on its own). Weak, so that both link: where no definition is
-// linked, the reference is used.
-[[gnu::weak]] std::vector<glm::vec4> computeTangents(const std::vector<glm::vec3>& positions,
-                                                     const std::vector<glm::vec3>& normals,
-                                                     const std::vector<glm::vec2>& uvs,
-                                                     const std::vector<std::uint32_t>& indices);
 
 namespace {
 
 using namespace sandbox::scene;
 using namespace bump_mapping;
-
-TangentsFunction tangentsFunction(const sandbox::App& app) {
-    if (app.options().solution || !computeTangents) return referenceComputeTangents;
-    return computeTangents;
-}
 
 class BumpMappingLab : public ShadingLab {
 public:
@@ -59,7 +45,7 @@ protected:
     void declareLabParams(sandbox::Params& params) override { declareInputParams(params); }
     void setupLab(sandbox::App& app) override {
         draw_ = std::make_unique<BumpDraw>(app, litProgram(), meshes());
-        inputs_ = std::make_unique<BumpInputs>(app.params(), tangentsFunction(app),
+        inputs_ = std::make_unique<BumpInputs>(app.params(), tangentsFunction(app.options().solution),
                                                [&](const sandbox::Texture2D& h) { return draw_->bakeNormalMap(h); });
     }
     void draw(const sandbox::App& app, const sandbox::View& view, const sandbox::OrbitCamera& camera,
@@ -71,11 +57,7 @@ protected:
         const glm::mat4 identity(1.0f);
         const Look flat{Surface::Flat, nullptr, nullptr, &in.white};
         const Look bumped{Surface::Bumped, &in.height, nullptr, &in.white};
-        const auto layout = [&](const std::string& name) {
-            if (name == "normal_map") return kNormalMapLayout;
-            return name == "strength" ? kStrengthLayout : PanelLayout{2, 1};
-        }(view.name);
-        forEachPanel(layout, w, h, kClearColour, [&](int i, const Panel& p) {
+        forEachPanel(viewLayout(view.name), w, h, kClearColour, [&](int i, const Panel& p) {
             if (view.name == "height") {
                 if (i == 0) return d.picture(in.height, p);
                 d.surface(in.wall, identity, flat, camera, p, lighting);

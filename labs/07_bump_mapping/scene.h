@@ -7,6 +7,7 @@
 // [0, 1], no gamma. Backgrounds: kClearColour. Cameras: OrbitCamera(eye, target, kLens) with
 // scene::fittedProjection; panels in reading order from the top left (scene/panels.h).
 #include <array>
+#include <string>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/constants.hpp>
@@ -113,6 +114,17 @@ inline constexpr float kFrameLength = 0.12f;  // world units
 inline const glm::vec3 kTangentColour{1.0f, 0.25f, 0.2f};
 inline const glm::vec3 kBitangentColour{0.25f, 0.9f, 0.25f};
 inline const glm::vec3 kNormalColour{0.3f, 0.5f, 1.0f};
+
+// The panels of the view of that name (the layouts above).
+inline PanelLayout viewLayout(const std::string& view) {
+    if (view == "height") return kHeightLayout;
+    if (view == "bump") return kBumpLayout;
+    if (view == "normals") return kNormalsLayout;
+    if (view == "normal_map") return kNormalMapLayout;
+    if (view == "displacement") return kDisplacementLayout;
+    if (view == "silhouette") return kSilhouetteLayout;
+    return view == "strength" ? kStrengthLayout : kFrameLayout;
+}
 
 // The model (--set model) is fitted as lab 05 fits it: its bounding box centred on the origin,
 // its half diagonal kModelFitRadius, seen from its view's camera. tangent_frame draws the

@@ -3,6 +3,11 @@
 #include "core/error.h"
 #include "scene.h"
 
+// The lab program links the student's light_camera.cpp; the grader links this lab without it.
+// Weak, so that both link: where no definition is linked, the reference is used.
+[[gnu::weak]] LightCamera directionalLightCamera(glm::vec3 towardsLight, glm::vec3 sceneMin, glm::vec3 sceneMax);
+[[gnu::weak]] LightCamera spotLightCamera(glm::vec3 position, glm::vec3 sceneMin, glm::vec3 sceneMax);
+
 namespace shadow_mapping {
 namespace {
 
@@ -24,6 +29,12 @@ constexpr int kMaxMapSize = 8192;
 const glm::vec3 kSceneCentre = 0.5f * (kSceneMin + kSceneMax);
 
 }  // namespace
+
+LightCameraFunctions lightCameraFunctions(bool solution) {
+    if (solution || !directionalLightCamera || !spotLightCamera)
+        return {referenceDirectionalLightCamera, referenceSpotLightCamera};
+    return {directionalLightCamera, spotLightCamera};
+}
 
 void declareLightParams(sandbox::Params& params) {
     params.declare(kLightType, std::string("directional"), "directional (orthographic light camera) or spot (perspective)");

@@ -37,6 +37,9 @@ struct LightCameraFunctions {
     LightCamera (*directional)(glm::vec3, glm::vec3, glm::vec3);
     LightCamera (*spot)(glm::vec3, glm::vec3, glm::vec3);
 };
+// The student's (light_camera.cpp), or with `solution` or where they are not linked (the
+// grader builds the student's C++ on its own) the reference ones.
+LightCameraFunctions lightCameraFunctions(bool solution);
 LightCamera lightCamera(const LightCameraFunctions& functions, const LightSettings& settings,
                         const sandbox::scene::Lighting& placed);
 

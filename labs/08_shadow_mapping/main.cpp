@@ -12,22 +12,10 @@
 #include "scene/shading_lab.h"
 #include "shadow_draw.h"
 
-// The lab program links the student's light_camera.cpp; the grader links this lab without it
-// (it builds the student's C++ on its own). Weak, so that both link: where no definition is
-// linked, the reference is used.
-[[gnu::weak]] LightCamera directionalLightCamera(glm::vec3 towardsLight, glm::vec3 sceneMin, glm::vec3 sceneMax);
-[[gnu::weak]] LightCamera spotLightCamera(glm::vec3 position, glm::vec3 sceneMin, glm::vec3 sceneMax);
-
 namespace {
 
 using namespace sandbox::scene;
 using namespace shadow_mapping;
-
-LightCameraFunctions lightCameraFunctions(const sandbox::App& app) {
-    if (app.options().solution || !directionalLightCamera || !spotLightCamera)
-        return {referenceDirectionalLightCamera, referenceSpotLightCamera};
-    return {directionalLightCamera, spotLightCamera};
-}
 
 const Lighting kSceneLighting{kDefaultLighting.material, {kSpotPosition, kSpotIntensity}, kDefaultAmbientIntensity};
 
@@ -61,7 +49,7 @@ protected:
     void declareLabParams(sandbox::Params& params) override { declareLightParams(params); }
     void setupLab(sandbox::App& app) override {
         draw_ = std::make_unique<ShadowDraw>(app);
-        cameras_ = lightCameraFunctions(app);
+        cameras_ = lightCameraFunctions(app.options().solution);
     }
     void draw(const sandbox::App& app, const sandbox::View& view, const sandbox::OrbitCamera& camera,
               const Lighting& lighting) override {
@@ -75,11 +63,7 @@ protected:
         frame.map = &draw_->map(frame.light, frame.settings.mapSize);
         const LitOptions base{Shadows::Hard, frame.settings.biasMode, frame.settings.bias, frame.settings.pcfRadius,
                               frame.settings.lightSize};
-        const PanelLayout layout = view.name == "acne"         ? kAcneLayout
-                                   : view.name == "resolution" ? kResolutionLayout
-                                   : view.name == "soft"       ? kSoftLayout
-                                   : view.name == "ray_traced" ? kRayTracedLayout
-                                                               : PanelLayout{1, 1};
+        const PanelLayout layout = viewLayout(view.name);
         const auto eye = [&](const Panel& p) { return eyeOf(camera, p.aspect()); };
         std::vector<const sandbox::DepthMap*> maps;
         if (view.name == "resolution")

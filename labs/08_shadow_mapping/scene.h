@@ -10,6 +10,7 @@
 // Colours are clamped to [0, 1], no gamma. Background kClearColour. Panels in reading order
 // from the top left (scene/panels.h).
 #include <array>
+#include <string>
 
 #include <glm/glm.hpp>
 
@@ -126,5 +127,13 @@ inline const glm::vec3 kPenumbraColour{0.95f, 0.8f, 0.2f};
 //     grey.
 inline constexpr PanelLayout kRayTracedLayout{3, 1};
 inline constexpr int kRaySamplesPerSide = 8;
+
+// The panels of the view of that name: the layouts above, else one.
+inline PanelLayout viewLayout(const std::string& view) {
+    if (view == "acne") return kAcneLayout;
+    if (view == "resolution") return kResolutionLayout;
+    if (view == "soft") return kSoftLayout;
+    return view == "ray_traced" ? kRayTracedLayout : PanelLayout{1, 1};
+}
 
 }  // namespace shadow_mapping
