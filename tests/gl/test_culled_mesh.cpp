@@ -17,7 +17,9 @@
 #include "shader/program.h"
 #include "temp_dir.h"
 
-namespace {
+// A namespace of its own: test programs may compile their files in batches (a unity build),
+// where file-local names would meet.
+namespace gl_culled_mesh {
 
 using sandbox::scene::CulledMesh;
 
@@ -102,4 +104,4 @@ TEST_F(CulledMeshTest, DrawsTheSamePixelsWithFewerTriangles) {
     }
 }
 
-}  // namespace
+}  // namespace gl_culled_mesh

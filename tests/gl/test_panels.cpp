@@ -10,9 +10,11 @@
 #include "image/image.h"
 #include "scene/panels.h"
 
-using namespace sandbox;
+// A namespace of its own: test programs may compile their files in batches (a unity build),
+// where file-local names would meet.
+namespace gl_panels {
 
-namespace {
+using namespace sandbox;
 
 constexpr int kWidth = 64, kHeight = 16;
 const scene::PanelLayout kTwoPanels{2, 1};  // x in [0, 32) and [32, 64)
@@ -71,4 +73,4 @@ TEST_F(PanelsTest, CoveredColumnsAreLeftOut) {
     }
 }
 
-}  // namespace
+}  // namespace gl_panels
