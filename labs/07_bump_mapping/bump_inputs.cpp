@@ -10,7 +10,15 @@
 #include "scene.h"
 #include "scene/camera_uniforms.h"
 #include "scene/user_model.h"
+#include "tangents.h"
 #include "texture/procedural.h"
+
+// The lab program links the student's tangents.cpp; the grader links this lab without it.
+// Weak, so that both link: where no definition is linked, the reference is used.
+[[gnu::weak]] std::vector<glm::vec4> computeTangents(const std::vector<glm::vec3>& positions,
+                                                     const std::vector<glm::vec3>& normals,
+                                                     const std::vector<glm::vec2>& uvs,
+                                                     const std::vector<std::uint32_t>& indices);
 
 namespace bump_mapping {
 namespace {
@@ -46,6 +54,12 @@ sandbox::MeshData makeWall() {
     return wall;
 }
 
+// One white texel: kd and ka as they are. Nearest: every filter reads it alike, and llvmpipe
+// then skips a mipmapped lookup's level of detail and its eight texel reads per fragment.
+sandbox::Texture2D whiteTexture() {
+    return sandbox::Texture2D(sandbox::Image(1, 1, kWhite), {sandbox::TextureWrap::Repeat, sandbox::TextureFilter::Nearest});
+}
+
 sandbox::MeshData makeSphere(int segments, int rings) {
     sandbox::MeshData sphere = sandbox::makeUVSphere(kSphereRadius, segments, rings);
     for (glm::vec2& uv : sphere.uvs) uv *= kSphereTiles;
@@ -66,6 +80,11 @@ UserModel loadModel(const std::string& path, const TangentsFunction& tangents) {
 }
 
 }  // namespace
+
+TangentsFunction tangentsFunction(bool solution) {
+    if (solution || !computeTangents) return referenceComputeTangents;
+    return computeTangents;
+}
 
 void declareInputParams(sandbox::Params& params) {
     params.declare(kModelParam, std::string(), "normal_map, tangent_frame: an OBJ file (with uvs and normals) instead of the sphere");
@@ -101,17 +120,17 @@ BumpInputs::BumpInputs(const sandbox::Params& params, const TangentsFunction& ta
     : wallData(withTangents(makeWall(), tangents)),
       frameSphereData(withTangents(makeSphere(kFrameSphereSegments, kFrameSphereRings), tangents)),
       height(sandbox::makeBricksHeight(kHeightMapSize, kBricks)),
-      white(sandbox::Image(1, 1, kWhite)),
-      albedo(userImageOr(params.getString(kTextureParam), [&] { return sandbox::Texture2D(sandbox::Image(1, 1, kWhite)); })),
+      white(whiteTexture()),
+      albedo(userImageOr(params.getString(kTextureParam), whiteTexture)),
       normalMap(userImageOr(params.getString(kNormalMapParam), [&] { return bake(height); })),
       userAlbedo(!params.getString(kTextureParam).empty()),
       userNormalMap(!params.getString(kNormalMapParam).empty()),
       wall(wallData),
       smallSphere(withTangents(makeSphere(kSmallSphereSegments, kSmallSphereRings), tangents)),
-      fineSphere(withTangents(makeSphere(kFineSphereSegments, kFineSphereRings), tangents)),
       frameSphere(frameSphereData),
       wallFrames(frameLines(wallData, kFrameLength, wallData.positions.size())),
       sphereFrames(frameLines(frameSphereData, kFrameLength, frameSphereData.positions.size())),
+      fineSphere(withTangents(makeSphere(kFineSphereSegments, kFineSphereRings), tangents)),
       spheres_(kFineSphereSegments, [tangents](int segments) { return withTangents(makeSphere(segments, segments / 2), tangents); }) {
     const std::string& modelPath = params.getString(kModelParam);
     if (!modelPath.empty()) model.emplace(loadModel(modelPath, tangents));
@@ -119,8 +138,9 @@ BumpInputs::BumpInputs(const sandbox::Params& params, const TangentsFunction& ta
 
 const sandbox::GpuMesh& BumpInputs::sphereFor(const sandbox::OrbitCamera& camera, const sandbox::scene::Panel& panel) const {
     const glm::mat4 projection = sandbox::scene::fittedProjection(camera.lens(), panel.aspect());
-    return spheres_.forRadius(sandbox::scene::onScreenRadius(glm::vec3(0.0f), kSphereRadius, camera.view(), projection,
-                                                             sandbox::scene::viewportHeight()));
+    const sandbox::scene::CulledMesh& level = spheres_.levelFor(sandbox::scene::onScreenRadius(
+        glm::vec3(0.0f), kSphereRadius, camera.view(), projection, sandbox::scene::viewportHeight()));
+    return level.visibleThrough(projection * camera.view(), {panel.width, panel.height});
 }
 
 }  // namespace bump_mapping

@@ -12,6 +12,7 @@
 #include "app/params.h"
 #include "camera/camera.h"
 #include "geometry/gpu_mesh.h"
+#include "scene/culled_mesh.h"
 #include "scene/panels.h"
 #include "scene/tessellation.h"
 #include "texture/texture.h"
@@ -27,6 +28,9 @@ void declareInputParams(sandbox::Params& params);
 using TangentsFunction = std::function<std::vector<glm::vec4>(
     const std::vector<glm::vec3>&, const std::vector<glm::vec3>&, const std::vector<glm::vec2>&,
     const std::vector<std::uint32_t>&)>;
+// The student's computeTangents (tangents.cpp), or with `solution` or where it is not linked
+// (the grader builds the student's C++ on its own) the reference.
+TangentsFunction tangentsFunction(bool solution);
 // Makes the tangent-space normal map of a height map (the lab's bake, bump_draw.h).
 using NormalMapBake = std::function<sandbox::Texture2D(const sandbox::Texture2D& height)>;
 
@@ -56,11 +60,12 @@ struct BumpInputs {
     // normal map baked from the height map.
     sandbox::Texture2D albedo, normalMap;
     bool userAlbedo, userNormalMap;
-    sandbox::GpuMesh wall, smallSphere, fineSphere, frameSphere, wallFrames, sphereFrames;
+    sandbox::GpuMesh wall, smallSphere, frameSphere, wallFrames, sphereFrames;
+    sandbox::scene::CulledMesh fineSphere;  // displaced: drawn with only its triangles in view
     std::optional<UserModel> model;
 
     // The bumped sphere tessellated for its size in the panel (its viewport set), with the
-    // tangents of `tangents`.
+    // tangents of `tangents`, with only its triangles in view (model: the identity).
     const sandbox::GpuMesh& sphereFor(const sandbox::OrbitCamera& camera, const sandbox::scene::Panel& panel) const;
 
 private:

@@ -10,6 +10,7 @@
 // Colours are clamped to [0, 1], no gamma. Background kClearColour. Panels in reading order
 // from the top left (scene/panels.h).
 #include <array>
+#include <string>
 
 #include <glm/glm.hpp>
 
@@ -69,7 +70,7 @@ inline constexpr float kSpotIntensity = 24.0f;
 inline constexpr float kDefaultLightSize = 0.6f;
 
 // ---- the shadow map (pass 1, 阴影图生成阶段): the depth of the scene from the light, a
-// --set map_size square, 24-bit depth, nearest, clamp to border (depth 1 outside: lit).
+// --set map_size square, 32-bit float depth, nearest, clamp to border (depth 1 outside: lit).
 inline constexpr int kDefaultMapSize = 2048;
 // The bias (--set bias, in shadow-map depth, [0, 1]) and the slope-scaled bias (--set
 // slope_bias, times tan of the angle between n and l): slopeScaledBias() in the student's file.
@@ -126,5 +127,13 @@ inline const glm::vec3 kPenumbraColour{0.95f, 0.8f, 0.2f};
 //     grey.
 inline constexpr PanelLayout kRayTracedLayout{3, 1};
 inline constexpr int kRaySamplesPerSide = 8;
+
+// The panels of the view of that name: the layouts above, else one.
+inline PanelLayout viewLayout(const std::string& view) {
+    if (view == "acne") return kAcneLayout;
+    if (view == "resolution") return kResolutionLayout;
+    if (view == "soft") return kSoftLayout;
+    return view == "ray_traced" ? kRayTracedLayout : PanelLayout{1, 1};
+}
 
 }  // namespace shadow_mapping
