@@ -54,6 +54,9 @@ public:
     void use() const;
     // The GL name. It changes when reloadIfChanged() swaps in a rebuilt program.
     GLuint id() const { return handle_.id; }
+    // Which build this is: unlike id(), never the same for two builds (GL reuses freed names),
+    // so what was made with one build can tell when it is stale.
+    std::uint64_t buildSerial() const { return serial_; }
 
     // Uniform setters. GL 3.3 has no glProgramUniform, so each call makes this program
     // current first. An unknown or optimised-out name, or a value of the wrong type (say an

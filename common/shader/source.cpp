@@ -346,12 +346,7 @@ std::optional<LogLine> nvidiaLine(std::string_view text) {
 // AMD, Intel: `ERROR: 0:12: ...`
 std::optional<LogLine> severityFirstLine(std::string_view text) {
     LineReader r(text);
-    std::string severity;
-    for (const char* s : {"ERROR", "WARNING"})
-        if (r.literal(s)) {
-            severity = s;
-            break;
-        }
+    const std::string severity = r.literal("ERROR") ? "ERROR" : r.literal("WARNING") ? "WARNING" : "";
     if (severity.empty() || !r.literal(": ")) return std::nullopt;
     auto file = r.digits();
     if (!file || !r.literal(":")) return std::nullopt;

@@ -99,8 +99,8 @@ TextureBake::TextureBake(const sandbox::Program& program, const sandbox::MeshDat
       target_(width, height, sandbox::ColorFormat::RGBA8, sandbox::DepthAttachment::None) {}
 
 void TextureBake::shade(const sandbox::App& app, const sandbox::scene::Lighting& lighting, const glm::vec3& eye) {
-    if (shadedWith_ == program_.id()) return;
-    shadedWith_ = program_.id();
+    if (shadedWith_ == program_.buildSerial()) return;
+    shadedWith_ = program_.buildSerial();
     target_.bind();
     glDisable(GL_DEPTH_TEST);
     const glm::vec3& clear = sandbox::scene::kClearColour;

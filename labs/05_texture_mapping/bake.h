@@ -60,7 +60,7 @@ private:
     const sandbox::Program& program_;
     sandbox::GpuMesh points_;
     sandbox::Framebuffer target_;
-    GLuint shadedWith_ = 0;  // the program id that shaded target_
+    std::uint64_t shadedWith_ = 0;  // the build of the program that shaded target_
 };
 
 }  // namespace texture_mapping

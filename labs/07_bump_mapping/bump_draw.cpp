@@ -50,12 +50,12 @@ sandbox::Texture2D BumpDraw::bakeNormalMap(const sandbox::Texture2D& height) con
     glEnable(GL_DEPTH_TEST);
     const sandbox::Image map = target.readColor();
     app_.bindScreen();
-    bakedWith_ = bake_.id();
+    bakedWith_ = bake_.buildSerial();
     return sandbox::Texture2D(map);
 }
 
 void BumpDraw::refreshNormalMap(sandbox::Texture2D& map, const sandbox::Texture2D& height) const {
-    if (bake_.id() != bakedWith_) map = bakeNormalMap(height);
+    if (bake_.buildSerial() != bakedWith_) map = bakeNormalMap(height);
 }
 
 void BumpDraw::surface(const sandbox::GpuMesh& mesh, const glm::mat4& model, const Look& look,
@@ -76,7 +76,7 @@ void BumpDraw::surface(const sandbox::GpuMesh& mesh, const glm::mat4& model, con
 
 const sandbox::scene::CulledMesh& BumpDraw::movedMesh(const sandbox::scene::CulledMesh& mesh,
                                                        const sandbox::Texture2D& height, float kn) const {
-    if (moved_ && moved_->from == &mesh && moved_->height == &height && moved_->movedWith == displaced_.id() &&
+    if (moved_ && moved_->from == &mesh && moved_->height == &height && moved_->movedWith == displaced_.buildSerial() &&
         moved_->kn == kn)
         return moved_->mesh;
     // Drawn between a panel's draws: its viewport and scissor are put back afterwards.
@@ -101,7 +101,7 @@ const sandbox::scene::CulledMesh& BumpDraw::movedMesh(const sandbox::scene::Cull
     if (scissored) glEnable(GL_SCISSOR_TEST);
     sandbox::MeshData data = mesh.data();
     for (int k = 0; k < count; ++k) data.positions[size_t(k)] = glm::vec3(positions.at(k % kPointsWidth, k / kPointsWidth));
-    moved_.emplace(Moved{&mesh, &height, displaced_.id(), kn, sandbox::scene::CulledMesh(std::move(data))});
+    moved_.emplace(Moved{&mesh, &height, displaced_.buildSerial(), kn, sandbox::scene::CulledMesh(std::move(data))});
     return moved_->mesh;
 }
 

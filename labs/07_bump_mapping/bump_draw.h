@@ -2,6 +2,7 @@
 // Lab 07's draws: a surface shaded flat, bump-mapped, normal-mapped or displaced (surface.glsl
 // and the fragment shaders that call the student's bump_mapping.glsl), its tangent frames as
 // lines, a texture as a picture, and the bake that turns the height map into a normal map.
+#include <cstdint>
 #include <optional>
 
 #include <glm/glm.hpp>
@@ -68,12 +69,12 @@ private:
     const sandbox::scene::ShapeMeshes& meshes_;
     sandbox::scene::PictureDraw picture_;
     sandbox::ScreenTriangle screen_;
-    mutable GLuint bakedWith_ = 0;  // the bake program's GL name at the last bake
-    // What displaced() drew last: `from` moved by the program `movedWith` over `height` at kn.
+    mutable std::uint64_t bakedWith_ = 0;  // the bake program's build at the last bake
+    // What displaced() drew last: `from` moved by build `movedWith` of the displaced program over `height` at kn.
     struct Moved {
         const sandbox::scene::CulledMesh* from;
         const sandbox::Texture2D* height;
-        GLuint movedWith;
+        std::uint64_t movedWith;  // the displaced program's build
         float kn;
         sandbox::scene::CulledMesh mesh;
     };

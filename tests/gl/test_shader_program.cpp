@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -360,6 +362,22 @@ TEST_F(ShaderProgramTest, ReloadRebuildsEvenWhenNothingChanged) {
               "reloaded " + (root_ / "a.vert") + ", " + (root_ / "a.frag") + "\n");
     EXPECT_NE(program.id(), before);
     EXPECT_EQ(glIsProgram(before), GL_FALSE);
+}
+
+// GL reuses a freed program's name, so two builds can share an id(); never a buildSerial().
+TEST_F(ShaderProgramTest, EveryBuildHasASerialOfItsOwn) {
+    write("a.vert", kVertex);
+    write("a.frag", kFragment);
+    Program program = Program::fromFiles("a.vert", "a.frag");
+    std::vector<std::uint64_t> serials = {program.buildSerial()};
+    ::testing::internal::CaptureStderr();
+    for (int i = 0; i < 3; ++i) {
+        ASSERT_TRUE(program.reload());
+        serials.push_back(program.buildSerial());
+    }
+    ::testing::internal::GetCapturedStderr();
+    for (size_t i = 1; i < serials.size(); ++i) EXPECT_GT(serials[i], serials[i - 1]) << "build " << i;
+    EXPECT_NE(serials.front(), 0u);  // 0 is what a cache holds before it was made with any build
 }
 
 TEST_F(ShaderProgramTest, ReloadChecksAreThrottled) {
