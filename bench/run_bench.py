@@ -15,9 +15,10 @@ submissions of labs 01-04 (goal: the whole run in at most 10 minutes, -j 2) and 
 01-08, each with the whole run and the median per submission.
 With --views, only the window: every view of every lab (or of --labs) at 1280x720 in a GLFW
 window on an Xvfb of its own, the reference solutions, the panel shown, --no-check; per view
-the median loop period (fps), render+panel and the panel alone (each ended by glFinish), and
-the panel's cost measured a second way, the period with the panel against --no-panel; the
-goals of issue 13 beside them. --smoke: one view, a few frames (the ctest bench.views_smoke).
+the median loop period (fps), render+panel and the panel alone (each ended by glFinish), the
+panel's cost (the panel alone less ImGui's empty frame with --no-panel), and the period with
+the panel hidden, when the scene takes the whole window instead of the part beside the panel;
+the goals of issue 13 beside them. --smoke: one view, a few frames (the ctest bench.views_smoke).
 """
 import argparse
 import json
@@ -427,7 +428,9 @@ WINDOW_HEADER_2 = (f"{'':22} {'':16} {'ms':>7} {'':>6} {'panel ms':>8} {'ms':>6}
 
 
 def panel_cost(row):
-    return row["period_ms"] - row["period_no_panel_ms"]
+    """The panel's glFinish-ended time less that of ImGui's empty frame (--no-panel). The periods
+    with and without it do not measure it: the shown panel also narrows the scene beside it."""
+    return row["panel_ms"] - row["panel_hidden_ms"]
 
 
 def print_window_row(row):
@@ -456,7 +459,8 @@ def main_views(args, build):
           f"{frames} frames, medians of {runs} run(s)")
     print("period: the loop's median period, swap included (fps = 1000/period); render+panel and panel: "
           "ended by glFinish;\nhidden: the panel's glFinish-ended time with --no-panel (ImGui's empty frame and "
-          "the two glFinish); panel cost: period - period with --no-panel (the goal's measure)")
+          "the two glFinish); panel cost: panel - hidden;\nperiod no-pnl: with --no-panel, the scene the "
+          "whole window wide (with the panel, it is drawn beside it)")
     print("load average at start: %.2f %.2f %.2f (on %d CPUs)" % (os.getloadavg() + (os.cpu_count() or 0,)))
     server = start_xvfb(WINDOW_SCREEN)
     try:
@@ -472,8 +476,9 @@ def main_views(args, build):
         stop_xvfb(server)
     met = sum(1000.0 / r["period_ms"] >= FPS_GOAL_BY_VIEW.get((r["lab"], r["view"]), FPS_GOAL) for r in rows)
     print(f"\n{met} of {len(rows)} views meet their fps goal; the panel's cost, median over the views: "
-          f"{median([panel_cost(r) for r in rows]):.2f} ms (periods), "
-          f"{median([r['panel_ms'] - r['panel_hidden_ms'] for r in rows]):.2f} ms (panel - hidden, glFinish)")
+          f"{median([panel_cost(r) for r in rows]):.2f} ms (panel - hidden, glFinish); "
+          f"{sum(1000.0 / r['period_no_panel_ms'] >= FPS_GOAL_BY_VIEW.get((r['lab'], r['view']), FPS_GOAL) for r in rows)} "
+          f"of {len(rows)} views meet it with the panel hidden (the whole window)")
     print("load average at the end: %.2f %.2f %.2f" % os.getloadavg())
     if args.json:
         with open(args.json, "w", encoding="utf-8") as f:

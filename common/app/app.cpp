@@ -18,8 +18,6 @@ using timing::Clock;
 using timing::median;
 using timing::msSince;
 
-int gCoveredColumns = 0;  // coveredColumns(): set only by a ScopedCover
-
 std::string joinViewNames(const std::vector<View>& views) {
     std::string names;
     for (const View& v : views) names += (names.empty() ? "" : ", ") + v.name;
@@ -68,21 +66,17 @@ Program& App::loadProgram(const std::string& vertexPath, const std::string& frag
 
 void App::bindScreen() const {
     if (screen_) screen_->bind();
-    else Framebuffer::bindDefault(width_, height_);
+    else Framebuffer::bindDefault(width_, height_, screenX_);
 }
 
 Image App::readScreen() const {
     bindScreen();
-    return screen_ ? screen_->readColor() : Framebuffer::readDefault(width_, height_);
+    return screen_ ? screen_->readColor() : Framebuffer::readDefault(width_, height_, screenX_);
 }
 
 std::string App::outputPath(const View& view) const {
     return options_.out.empty() ? options_.outDir + "/" + view.name + ".png" : options_.out;
 }
-
-int coveredColumns() { return gCoveredColumns; }
-ScopedCover::ScopedCover(int columns) : previous_(std::exchange(gCoveredColumns, columns)) {}
-ScopedCover::~ScopedCover() { gCoveredColumns = previous_; }
 
 void App::renderFrame(Lab& lab, const View& view) {
     bindScreen();

@@ -54,7 +54,9 @@ public:
     // Loads a program (paths relative to the shader root) that reloads when its files change.
     Program& loadProgram(const std::string& vertexPath, const std::string& fragmentPath);
 
-    void bindScreen() const;  // the window, or the headless screen FBO; sets the viewport
+    // The window (the part of it beside its panel), or the headless screen FBO; sets the
+    // viewport to the screen, which scene::forEachPanel divides.
+    void bindScreen() const;
     int width() const { return width_; }
     int height() const { return height_; }
     float aspect() const { return float(width_) / float(height_); }
@@ -92,6 +94,7 @@ private:
     Context& context_;
     Params params_;
     int width_, height_;
+    int screenX_ = 0;  // the window's screen: its left column in framebuffer 0 (right of the panel)
     std::unique_ptr<Framebuffer> screen_;  // headless only
     std::deque<Program> programs_;         // deque: references stay valid as it grows
     // Earlier setups' programs, kept while a later setup failed (setupAgain).
@@ -99,23 +102,6 @@ private:
     OrbitCamera camera_;
     int frame_ = 0;
     int reloads_ = 0;  // programs rebuilt from changed files
-};
-
-// The columns x < coveredColumns() of the screen (framebuffer pixels) that the window's opaque
-// panel covers in the frame being drawn; 0 headless, with the panel hidden, and in a frame that
-// is saved. Nothing drawn there is seen, so forEachPanel (scene/panels.h) scissors it away:
-// llvmpipe would shade every fragment there only for the panel to cover it.
-int coveredColumns();
-// Makes coveredColumns() `columns` while it lives: the window loop, around a frame it only shows.
-class ScopedCover {
-public:
-    explicit ScopedCover(int columns);
-    ~ScopedCover();
-    ScopedCover(const ScopedCover&) = delete;
-    ScopedCover& operator=(const ScopedCover&) = delete;
-
-private:
-    int previous_;
 };
 
 // Renders views of a lab headlessly with the current context and returns them (bottom row

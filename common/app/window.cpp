@@ -84,6 +84,8 @@ private:
     void updateOverlay();
     void showOverlay(const OverlayKey& key);
     Image renderAfresh(const RenderSettings& settings, bool solution);
+    int besidePanel() const;
+    void drawScene(int left);
     void save();
     void drawPanel(bool finished);
 
@@ -99,6 +101,7 @@ private:
     const bool referenceHere_;
     std::string dragged_;       // the parameter the right mouse button turns ("": none)
     std::unique_ptr<Panel> panel_;
+    int windowWidth_, windowHeight_;  // framebuffer pixels
     PanelModel model_;
     Params applied_;            // the parameters of the last setup that worked
     std::unique_ptr<CheckRunner> checker_;
@@ -120,6 +123,8 @@ WindowLoop::WindowLoop(App& app, Lab& lab, const std::vector<View>& views)
       views_(views),
       solutionsHere_(isDirectory(sourceRoot() + "/shaders/solutions")),
       referenceHere_(solutionsHere_ || isDirectory(referenceImageFolder() + "/" + lab.name())),
+      windowWidth_(app.width_),
+      windowHeight_(app.height_),
       applied_(app.params_) {
     if (app_.context_.nativeWindow()) panel_ = std::make_unique<Panel>(app_.context_, app_.options_.panel);
     if (app_.options_.solution) showing_ = Showing::Reference;
@@ -171,8 +176,8 @@ void WindowLoop::installCallbacks() {
         app_.camera_.zoom(std::pow(kZoomPerScrollStep, float(dy)));
     };
     callbacks.onResize = [this](int w, int h) {
-        app_.width_ = std::max(w, 1);
-        app_.height_ = std::max(h, 1);
+        windowWidth_ = std::max(w, 1);
+        windowHeight_ = std::max(h, 1);
     };
     app_.context_.setCallbacks(callbacks);
 }
@@ -273,8 +278,8 @@ void WindowLoop::updateOverlay() {
     if (showing_ == Showing::Difference && solutionsHere_) {  // as the window shows it now
         key.camera = app_.camera_.view();
         for (const std::string& name : app_.params_.names()) key.params.push_back(app_.params_.value(name));
-        key.width = app_.width_;
-        key.height = app_.height_;
+        key.width = windowWidth_ - besidePanel();  // the scene's area, as drawn beside the panel
+        key.height = windowHeight_;
     }
     if (key == shownKey_) return;
     if (!(key == seenKey_)) {
@@ -343,12 +348,27 @@ Image WindowLoop::renderAfresh(const RenderSettings& settings, bool solution) {
     return renderLabViews(*fresh, app_.context_, {views_[current_].name}, settings).front();
 }
 
+// The columns at the window's left that the shown panel takes (0 with none, or no room beside it).
+int WindowLoop::besidePanel() const {
+    const int left = panel_ ? panel_->coveredColumns() : 0;
+    return left < windowWidth_ ? left : 0;
+}
+
+// One frame of the lab on the window right of its `left` columns. Drawn there, not copied:
+// llvmpipe takes longer to copy a picture onto the window than to draw most views.
+void WindowLoop::drawScene(int left) {
+    app_.screenX_ = left;
+    app_.width_ = windowWidth_ - left;
+    app_.height_ = windowHeight_;
+    app_.renderFrame(lab_, views_[current_]);
+}
+
 void WindowLoop::save() {
     const View& view = views_[current_];
     std::string path = app_.outputPath(view);
     if (showing_ != Showing::Yours && app_.options_.out.empty())
         path = app_.options_.outDir + "/" + view.name + "_" + showingName(showing_) + ".png";
-    writePng(path, app_.readScreen());
+    writePng(path, overlay_.empty() ? app_.readScreen() : Framebuffer::readDefault(windowWidth_, windowHeight_));
     std::cout << "saved " << path << "\n";
     model_.notice = "saved " + path;
 }
@@ -357,7 +377,7 @@ void WindowLoop::drawPanel(bool finished) {
     if (!panel_) return;
     if (finished) glFinish();
     const auto start = Clock::now();
-    Framebuffer::bindDefault(app_.width_, app_.height_);
+    Framebuffer::bindDefault(windowWidth_, windowHeight_);
     model_.currentView = current_;
     model_.showing = showing_;
     model_.dragged = dragged_;
@@ -399,21 +419,21 @@ void WindowLoop::run() {
         updateCheck();
         updateOverlay();
         const auto startRender = Clock::now();
-        if (overlay_.empty()) {
-            // A frame that is saved draws what the panel covers too (no saved picture shows the panel).
-            const bool saved = screenshot_ || (app_.options_.frames > 0 && app_.frame_ + 1 >= app_.options_.frames);
-            const ScopedCover cover(panel_ && !saved ? panel_->coveredColumns() : 0);
-            app_.renderFrame(lab_, views_[current_]);
-        } else {
-            overlay_.draw(app_.width_, app_.height_, panel_ && panel_->visible() ? int(Panel::kWidth) : 0);
-            ++app_.frame_;
-        }
         // --frames N closes the window after N frames and saves the last one, as headless does.
-        // The screen is read before the panel is drawn: no saved picture contains it.
-        const bool lastFrame = app_.options_.frames > 0 && app_.frame_ >= app_.options_.frames;
-        if (screenshot_ || lastFrame) {
+        // A saved picture is the whole window's, read before the panel is drawn: no saved
+        // picture contains the panel. The window shows the scene beside the panel.
+        const bool lastFrame = app_.options_.frames > 0 && app_.frame_ + 1 >= app_.options_.frames;
+        const bool saving = screenshot_ || lastFrame;
+        if (!overlay_.empty()) {
+            overlay_.draw(windowWidth_, windowHeight_, besidePanel());
+            ++app_.frame_;
+        } else {
+            drawScene(saving ? 0 : besidePanel());
+        }
+        if (saving) {
             save();
             screenshot_ = false;
+            if (!lastFrame && overlay_.empty() && besidePanel() > 0) drawScene(besidePanel());
         }
         drawPanel(finished);
         if (finished) {

@@ -99,9 +99,9 @@ FramebufferName makeFramebufferName() {
 // are always 4-byte aligned, so the default GL_PACK_ALIGNMENT of 4 is right.
 // Straight into the caller's storage: a fresh image-sized buffer per read costs page faults.
 template <typename T>
-void readPixels(GLuint framebuffer, int width, int height, GLenum format, GLenum type, T* out) {
+void readPixels(GLuint framebuffer, int width, int height, GLenum format, GLenum type, T* out, int x = 0) {
     ScopedFramebufferBinding binding(GL_READ_FRAMEBUFFER, framebuffer);
-    glReadPixels(0, 0, width, height, format, type, out);
+    glReadPixels(x, 0, width, height, format, type, out);
 }
 
 template <typename T>
@@ -112,9 +112,9 @@ std::vector<T> readPixels(GLuint framebuffer, int width, int height, GLenum form
     return values;
 }
 
-void bindWithViewport(GLuint framebuffer, int width, int height) {
+void bindWithViewport(GLuint framebuffer, int width, int height, int x = 0) {
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-    glViewport(0, 0, width, height);
+    glViewport(x, 0, width, height);
 }
 
 }  // namespace
@@ -165,7 +165,7 @@ Framebuffer::Framebuffer(int width, int height, ColorFormat color, DepthAttachme
 
 void Framebuffer::bind() const { bindWithViewport(framebuffer_.get(), width_, height_); }
 
-void Framebuffer::bindDefault(int w, int h) { bindWithViewport(0, w, h); }
+void Framebuffer::bindDefault(int w, int h, int x) { bindWithViewport(0, w, h, x); }
 
 Image Framebuffer::readColor() const {
     Image image(width_, height_);
@@ -173,9 +173,9 @@ Image Framebuffer::readColor() const {
     return image;
 }
 
-Image Framebuffer::readDefault(int width, int height) {
+Image Framebuffer::readDefault(int width, int height, int x) {
     Image image(width, height);
-    readPixels(0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+    readPixels(0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data(), x);
     return image;
 }
 

@@ -45,10 +45,10 @@ public:
 
     // Draws go here from now on; the viewport is set to the whole target.
     void bind() const;
-    // Back to framebuffer 0 (the window) with a w x h viewport.
-    static void bindDefault(int w, int h);
-    // What framebuffer 0 (the window's back buffer) shows, bottom row first.
-    static Image readDefault(int width, int height);
+    // Back to framebuffer 0 (the window) with a w x h viewport whose left column is x.
+    static void bindDefault(int w, int h, int x = 0);
+    // What framebuffer 0 (the window's back buffer) shows there, bottom row first.
+    static Image readDefault(int width, int height, int x = 0);
 
     Image readColor() const;                // RGBA8 (float targets are clamped to 0..1)
     ImageF readColorFloat() const;          // RGBA32F (RGBA8 targets give k / 255)

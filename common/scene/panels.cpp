@@ -1,10 +1,8 @@
 #include "scene/panels.h"
 
-#include <algorithm>
 #include <stdexcept>
 #include <string>
 
-#include "app/app.h"
 #include "gl/gl.h"
 
 namespace sandbox::scene {
@@ -36,18 +34,20 @@ void forEachPanel(const PanelLayout& layout, int screenWidth, int screenHeight, 
     glDisable(GL_SCISSOR_TEST);
     glClearColor(clear.r, clear.g, clear.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    // The screen starts where the viewport does (App::bindScreen: the window beside its panel).
+    GLint screen[4];
+    glGetIntegerv(GL_VIEWPORT, screen);
     glEnable(GL_SCISSOR_TEST);
-    const int covered = coveredColumns();
     for (int i = 0; i < layout.count(); ++i) {
-        const Panel p = panelAt(layout, screenWidth, screenHeight, i);
+        Panel p = panelAt(layout, screenWidth, screenHeight, i);
+        p.x += screen[0];
+        p.y += screen[1];
         glViewport(p.x, p.y, p.width, p.height);
-        // Only the part the window's panel leaves seen; the viewport, so the picture, is the whole panel's.
-        const int seenX = std::max(p.x, covered);
-        glScissor(seenX, p.y, std::max(0, p.x + p.width - seenX), p.height);
+        glScissor(p.x, p.y, p.width, p.height);
         draw(i, p);
     }
     glDisable(GL_SCISSOR_TEST);
-    glViewport(0, 0, screenWidth, screenHeight);
+    glViewport(screen[0], screen[1], screenWidth, screenHeight);
 }
 
 }  // namespace sandbox::scene

@@ -33,9 +33,11 @@ Panel panelAt(const PanelLayout& layout, int screenWidth, int screenHeight, int 
 void setFittedViewport(const Panel& panel, float aspect);
 
 // Clears the bound framebuffer (colour `clear` and depth: the panels tile the screen), then
-// for each panel in index order sets the viewport and the scissor to it (less the columns
-// that the window's panel covers, coveredColumns() in app/app.h) and calls draw(index,
-// panel). Afterwards the viewport is the whole screen again and the scissor test is off.
+// for each panel in index order sets the viewport and the scissor to it and calls
+// draw(index, panel). The screen is screenWidth x screenHeight from the viewport's bottom-left
+// corner (App::bindScreen sets it; in the window, the screen is right of its panel), and each
+// panel's x and y are the framebuffer's. Afterwards the viewport is the whole screen again
+// and the scissor test is off.
 void forEachPanel(const PanelLayout& layout, int screenWidth, int screenHeight, const glm::vec3& clear,
                   const std::function<void(int index, const Panel& panel)>& draw);
 

@@ -4,8 +4,10 @@ number to race other tests for).
 
 Each check runs lab 01 in a GLFW window, drives it with xdotool (keys, clicks), takes the
 window's picture with ImageMagick's `import` and compares it with the headless picture:
-  panel_appears      the panel's area differs from the headless picture, the rest matches
-  hide_key           after H the window is the headless picture
+  panel_appears      the panel's area differs from the headless picture; beside it is the
+                     headless picture of that area's size (the scene is laid out beside the
+                     panel, not under it)
+  hide_key           after H the window is the headless picture of the whole window
   frames_out         the --frames/--out picture (panel shown) is the headless picture
   shader_error       a broken shader shows its error (red text, bottom) over the last picture,
                      the terminal prints file:line; fixing the file clears it
@@ -34,6 +36,8 @@ BIN, ROOT = sys.argv[1], sys.argv[2]
 LAB = "01_diffuse"
 W, H = 480, 360
 PANEL_WIDTH = 300        # common/app/panel.h kWidth
+SCENE_W = W - PANEL_WIDTH  # the scene's width beside the shown panel
+BORDER = 2               # the panel's border, drawn over the scene's first columns
 CHANNEL_TOLERANCE = 24   # 8-bit levels
 SAME_FRACTION = 0.005    # "the same": at most this share of pixels differ
 DIFFERENT_FRACTION = 0.05
@@ -57,12 +61,17 @@ def check(name, ok, detail=""):
         failures.append(name)
 
 
-def rgb(path):
+def rgb(path, width=W):
     """The PNG's pixels as bytes, RGB, top row first."""
     out = subprocess.run(["convert", path, "-depth", "8", "rgb:-"], check=True, capture_output=True).stdout
-    if len(out) != W * H * 3:
-        raise RuntimeError(f"{path}: {len(out)} bytes, expected {W}x{H} RGB")
+    if len(out) != width * H * 3:
+        raise RuntimeError(f"{path}: {len(out)} bytes, expected {width}x{H} RGB")
     return out
+
+
+def beside_panel(picture):
+    """A SCENE_W x H picture where the window shows it: right of the panel in a W x H one."""
+    return b"".join(bytes(3 * PANEL_WIDTH) + picture[3 * SCENE_W * y:3 * SCENE_W * (y + 1)] for y in range(H))
 
 
 def differing(a, b, x0=0, y0=0, x1=W, y1=H):
@@ -133,10 +142,10 @@ def check_difference(name, win, picture, bad):
           f"{share if share is None else f'{share:.2%}'} differ, the oracle {want:.2%}")
 
 
-def headless(out, *args):
-    subprocess.run([f"{BIN}/{LAB}", "--headless", "--gl", "egl", "--view", "shaded", "--size", f"{W}x{H}",
+def headless(out, *args, width=W):
+    subprocess.run([f"{BIN}/{LAB}", "--headless", "--gl", "egl", "--view", "shaded", "--size", f"{width}x{H}",
                     "--out", out, *args], check=True, capture_output=True, timeout=120)
-    return rgb(out)
+    return rgb(out, width)
 
 
 class Window:
@@ -267,6 +276,8 @@ def run_checks():
     try:
         folder, student = lit_shaders(tmp)
         lit = headless(os.path.join(tmp, "headless_lit.png"), "--shaders", folder)
+        lit_beside = beside_panel(headless(os.path.join(tmp, "headless_lit_beside.png"), "--shaders", folder,
+                                           width=SCENE_W))
         black = headless(os.path.join(tmp, "headless_starter.png"))
         reference = headless(os.path.join(tmp, "headless_reference.png"), "--solution")
         check("the starter and the reference differ (the test can see a switch)", differing(black, reference) > 0.05)
@@ -276,9 +287,10 @@ def run_checks():
         try:
             shot = win.picture("panel")
             inside = differing(shot, lit, 0, 0, PANEL_WIDTH, H)
-            outside = differing(shot, lit, PANEL_WIDTH + 2, 0, W, H)
+            outside = differing(shot, lit_beside, PANEL_WIDTH + BORDER, 0, W, H)
             check("panel_appears", inside > DIFFERENT_FRACTION and outside < SAME_FRACTION,
-                  f"{inside:.1%} of the panel's area and {outside:.1%} of the rest differ from headless")
+                  f"{inside:.1%} of the panel's area differ from headless, and {outside:.1%} of the rest from "
+                  f"headless at {SCENE_W}x{H}")
 
             rects = {}
             with open(widgets) as f:
@@ -288,10 +300,10 @@ def run_checks():
             x0, y0, x1, y1 = rects["I"]  # the light intensity (scene/shading_params.h)
             win.click(int(x0) + 2, int((y0 + y1) / 2))
             dark = win.picture("slider")
-            changed = differing(dark, lit, PANEL_WIDTH + 2, 0, W, H)
+            changed = differing(dark, lit_beside, PANEL_WIDTH + BORDER, 0, W, H)
             check("slider", changed > DIFFERENT_FRACTION, f"{changed:.1%} of the picture changed after the click")
             win.key("c")  # reset camera: the camera had not moved, the parameters stay
-            defaults_changed = differing(win.picture("after_camera_reset"), dark, PANEL_WIDTH + 2, 0, W, H)
+            defaults_changed = differing(win.picture("after_camera_reset"), dark, PANEL_WIDTH + BORDER, 0, W, H)
             check("camera reset keeps the parameters", defaults_changed < SAME_FRACTION,
                   f"{defaults_changed:.1%} differ")
         finally:
