@@ -36,7 +36,10 @@ int sphereSegmentsFor(float radiusPixels, int maxSegments) {
 }
 
 const CulledMesh& MeshLevels::levelFor(float radiusPixels) const {
-    const int segments = sphereSegmentsFor(radiusPixels, maxSegments_);
+    return withSegments(sphereSegmentsFor(radiusPixels, maxSegments_));
+}
+
+const CulledMesh& MeshLevels::withSegments(int segments) const {
     auto found = bySegments_.find(segments);
     if (found == bySegments_.end()) found = bySegments_.emplace(segments, CulledMesh(make_(segments))).first;
     return found->second;

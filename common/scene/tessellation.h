@@ -49,6 +49,8 @@ public:
     const GpuMesh& forRadius(float radiusPixels) const { return levelFor(radiusPixels).whole(); }
     // The same, to be drawn with only its triangles in view (CulledMesh::visibleThrough).
     const CulledMesh& levelFor(float radiusPixels) const;
+    // The level of exactly `segments` (a shape tessellated by another rule).
+    const CulledMesh& withSegments(int segments) const;
 
 private:
     int maxSegments_;

@@ -130,17 +130,25 @@ BumpInputs::BumpInputs(const sandbox::Params& params, const TangentsFunction& ta
       frameSphere(frameSphereData),
       wallFrames(frameLines(wallData, kFrameLength, wallData.positions.size())),
       sphereFrames(frameLines(frameSphereData, kFrameLength, frameSphereData.positions.size())),
-      fineSphere(withTangents(makeSphere(kFineSphereSegments, kFineSphereRings), tangents)),
       spheres_(kFineSphereSegments, [tangents](int segments) { return withTangents(makeSphere(segments, segments / 2), tangents); }) {
     const std::string& modelPath = params.getString(kModelParam);
     if (!modelPath.empty()) model.emplace(loadModel(modelPath, tangents));
 }
 
+float BumpInputs::sphereRadiusPixels(const sandbox::OrbitCamera& camera, const sandbox::scene::Panel& panel) const {
+    return sandbox::scene::onScreenRadius(glm::vec3(0.0f), kSphereRadius, camera.view(),
+                                          sandbox::scene::fittedProjection(camera.lens(), panel.aspect()),
+                                          sandbox::scene::viewportHeight());
+}
+
 const sandbox::GpuMesh& BumpInputs::sphereFor(const sandbox::OrbitCamera& camera, const sandbox::scene::Panel& panel) const {
     const glm::mat4 projection = sandbox::scene::fittedProjection(camera.lens(), panel.aspect());
-    const sandbox::scene::CulledMesh& level = spheres_.levelFor(sandbox::scene::onScreenRadius(
-        glm::vec3(0.0f), kSphereRadius, camera.view(), projection, sandbox::scene::viewportHeight()));
-    return level.visibleThrough(projection * camera.view(), {panel.width, panel.height});
+    return spheres_.levelFor(sphereRadiusPixels(camera, panel)).visibleThrough(projection * camera.view(), {panel.width, panel.height});
+}
+
+const sandbox::scene::CulledMesh& BumpInputs::displacedSphereFor(const sandbox::OrbitCamera& camera,
+                                                                 const sandbox::scene::Panel& panel) const {
+    return spheres_.withSegments(displacedSegmentsFor(sphereRadiusPixels(camera, panel)));
 }
 
 }  // namespace bump_mapping

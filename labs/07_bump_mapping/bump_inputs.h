@@ -61,15 +61,20 @@ struct BumpInputs {
     sandbox::Texture2D albedo, normalMap;
     bool userAlbedo, userNormalMap;
     sandbox::GpuMesh wall, smallSphere, frameSphere, wallFrames, sphereFrames;
-    sandbox::scene::CulledMesh fineSphere;  // displaced: drawn with only its triangles in view
     std::optional<UserModel> model;
 
     // The bumped sphere tessellated for its size in the panel (its viewport set), with the
     // tangents of `tangents`, with only its triangles in view (model: the identity).
     const sandbox::GpuMesh& sphereFor(const sandbox::OrbitCamera& camera, const sandbox::scene::Panel& panel) const;
+    // The sphere that displacement moves, tessellated for its size in the panel (its viewport
+    // set; displacedSegmentsFor in scene.h), with the tangents of `tangents`; its vertices are
+    // what counts (BumpDraw::displaced moves them and culls the moved mesh).
+    const sandbox::scene::CulledMesh& displacedSphereFor(const sandbox::OrbitCamera& camera,
+                                                         const sandbox::scene::Panel& panel) const;
 
 private:
-    sandbox::scene::MeshLevels spheres_;
+    float sphereRadiusPixels(const sandbox::OrbitCamera& camera, const sandbox::scene::Panel& panel) const;
+    sandbox::scene::MeshLevels spheres_;  // by segments, bumped and displaced alike
 };
 
 }  // namespace bump_mapping

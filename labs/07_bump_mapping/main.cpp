@@ -71,7 +71,7 @@ protected:
                 drawNormalMapPanel(i, camera, p, lighting);
             } else if (view.name == "displacement" || view.name == "silhouette") {
                 if (i == 0) return d.surface(in.sphereFor(camera, p), identity, bumped, camera, p, lighting);
-                d.displaced(in.fineSphere, bumped, camera, p, lighting);  // the fine sphere: its vertices move
+                d.displaced(in.displacedSphereFor(camera, p), bumped, camera, p, lighting);  // its vertices move
             } else if (view.name == "strength") {
                 Look look = bumped;
                 look.knScale = kStrengthScales[size_t(i)];

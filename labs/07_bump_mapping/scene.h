@@ -57,9 +57,24 @@ inline const glm::vec2 kSphereTiles{4.0f, 2.0f};
 // smooth outline at the size it is drawn, up to the fine sphere's; the strength row's small
 // spheres get few.
 inline constexpr int kSmallSphereSegments = 48, kSmallSphereRings = 24;
-// The finely tessellated sphere that displacement moves: 4 texels per vertex, so that a
-// brick's bevel (kBricks, 6 texels) spans one or two vertices; finer costs more than it shows.
-inline constexpr int kFineSphereSegments = 256, kFineSphereRings = 128;
+// The finely tessellated sphere that displacement moves, tessellated for its size too: at most
+// kFineSphereSegments (4 texels per vertex, so that a brick's bevel, kBricks' 6 texels, spans
+// one or two vertices: finer shows nothing more) and at least kCoarsestDisplacedSegments (8
+// texels, 4 vertices over each course of bricks, so that every course's bump and mortar shows on
+// the outline); in between, the most whose quads are at least kMinDisplacedQuadPixels wide at
+// the sphere's centre (2 pi r / segments for a sphere r pixels in radius): smaller ones cost
+// llvmpipe more shading than they show, since it shades 4 x 4-pixel blocks, however little of
+// one a triangle covers. Rings: half the segments.
+inline constexpr int kFineSphereSegments = 256, kCoarsestDisplacedSegments = 128;
+inline constexpr float kMinDisplacedQuadPixels = 8.0f;
+// The segments of the displaced sphere drawn radiusPixels in radius (the rule above), a power of
+// two times kCoarsestDisplacedSegments.
+inline int displacedSegmentsFor(float radiusPixels) {
+    int segments = kCoarsestDisplacedSegments;
+    while (segments < kFineSphereSegments && glm::two_pi<float>() * radiusPixels / float(2 * segments) >= kMinDisplacedQuadPixels)
+        segments *= 2;
+    return segments;
+}
 // The coarse sphere whose tangent frames tangent_frame draws, one at every vertex.
 inline constexpr int kFrameSphereSegments = 24, kFrameSphereRings = 12;
 
@@ -93,7 +108,7 @@ inline constexpr PanelLayout kNormalsLayout{2, 1};
 //     normal_map=PATH the bricks' map (then the middle panel shows the surface with its
 //     interpolated normal: what the map starts from).
 inline constexpr PanelLayout kNormalMapLayout{3, 1};
-// --- displacement: left the sphere bump-mapped, right the fine sphere displaced: every vertex moved to
+// --- displacement: left the sphere bump-mapped, right a finer one (displacedSegmentsFor) displaced: every vertex moved to
 //     displacedPosition(p, n, h(uv), kKn) (the student's, in the vertex shader) and shaded with
 //     the same perturbed normal. Inside they look alike; the right one's outline is bumpy.
 inline constexpr PanelLayout kDisplacementLayout{2, 1};

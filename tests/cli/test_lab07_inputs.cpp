@@ -3,6 +3,10 @@
 // with a message naming the file.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
+#include "07_bump_mapping/scene.h"
 #include "core/error.h"
 #include "image/image.h"
 #include "lab_runner.h"
@@ -75,6 +79,16 @@ TEST(Lab07Inputs, BadFilesNameTheFileAndWhy) {
     expectFileFailure(renderNormalMap(dir, {"normal_map=" + writeText(dir / "not_an_image.png", "hello")}), "not_an_image.png",
                   "unknown image type");
     expectFileFailure(renderNormalMap(dir, {"texture=" + dir / "missing.png"}), "missing.png", "");
+}
+
+// The displaced sphere's tessellation (scene.h displacedSegmentsFor): 256 segments once a quad
+// of them is at least 8 pixels wide at the sphere's centre (2 pi r / 256 >= 8, r >= 325.9 px),
+// else 128, which keeps 4 vertices over each course of bricks; never more, whatever the size.
+TEST(Lab07Inputs, TheDisplacedSphereIsTessellatedForItsSize) {
+    const auto oracle = [](double radiusPixels) { return 2.0 * M_PI * radiusPixels / 256.0 >= 8.0 ? 256 : 128; };
+    for (const float r : {0.0f, 10.0f, 175.0f, 325.0f, 327.0f, 1000.0f, 1.0e6f})
+        EXPECT_EQ(bump_mapping::displacedSegmentsFor(r), oracle(r)) << "radius " << r << " px";
+    EXPECT_EQ(bump_mapping::displacedSegmentsFor(std::numeric_limits<float>::infinity()), 256) << "the eye inside it";
 }
 
 }  // namespace cli_lab07_inputs
