@@ -1,1 +1,1 @@
-sandbox_add_lab(04_shading_frequency main.cpp STUDENT_CPP vertex_normals.cpp SOLUTION_RENAMES computeVertexNormals=referenceComputeVertexNormals)
+sandbox_add_lab(04_shading_frequency main.cpp frequency_meshes.cpp evaluation_counts.cpp STUDENT_CPP vertex_normals.cpp SOLUTION_RENAMES computeVertexNormals=referenceComputeVertexNormals)

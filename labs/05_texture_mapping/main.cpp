@@ -11,11 +11,8 @@
 #include "gl/gl.h"
 #include "lab_inputs.h"
 #include "scene.h"
-#include "scene/camera_uniforms.h"
 #include "scene/mesh_draw.h"
-#include "scene/optional_uniform.h"
 #include "scene/shading_lab.h"
-#include "scene/shape_meshes.h"
 #include "textured_draw.h"
 
 // The lab program links the student's barycentric.cpp; the grader links this lab without it
@@ -81,8 +78,10 @@ protected:
         if (view.name == "spaces") {
             const sandbox::OrbitCamera world(kWorldSpaceEye, kSphereTarget, kLens);
             forEachPanel(kSpacesLayout, w, h, kClearColour, [&](int i, const Panel& panel) {
+                if (i == 2)
+                    return drawTextureSpace(*flatUnlit_, *flatOutline_, in.earth, in.textureSquare, in.spacesSphere,
+                                            in.outlinedTriangle, panel);
                 in.earth.bind(kAlbedoUnit);
-                if (i == 2) return drawTextureSpace(in, panel);
                 const sandbox::OrbitCamera& seen = i == 0 ? camera : world;
                 drawTextured(*unlit_, seen, panel, in.spacesSphere, in.earthModel);
                 placeCamera(*outline_, seen, panel, in.earthModel);
@@ -98,7 +97,8 @@ protected:
         } else if (view.name == "perspective") {
             forEachPanel(kPerspectiveLayout, w, h, kClearColour, [&](int i, const Panel& panel) {
                 in.checker.bind(kAlbedoUnit);
-                drawFloor(camera, panel, i == 0 ? UvSource::Affine : UvSource::Yours, app.params().getBool(kUvColoursParam));
+                drawFloor(*perspective_, in.floor, camera, panel, i == 0 ? UvSource::Affine : UvSource::Yours,
+                          app.params().getBool(kUvColoursParam));
             });
         } else if (view.name == "filtering") {
             forEachPanel(kFilteringLayout, w, h, kClearColour, [&](int i, const Panel& panel) {
@@ -130,25 +130,6 @@ protected:
     }
 
 private:
-    // The texture, and over it the sphere's triangles where their uvs put them.
-    void drawTextureSpace(const LabInputs& in, const Panel& panel) const {
-        setFittedViewport(panel, float(in.earth.width()) / float(in.earth.height()));
-        glDisable(GL_DEPTH_TEST);
-        drawFlat(*flatUnlit_, in.textureSquare, false);
-        drawOutline(*flatOutline_, in.spacesSphere, kLayoutColour);
-        drawHighlight(*flatOutline_, in.outlinedTriangle, kOutlineColour);
-        glEnable(GL_DEPTH_TEST);
-    }
-    void drawFloor(const sandbox::OrbitCamera& camera, const Panel& panel, UvSource source, bool showUv) const {
-        perspective_->use();
-        setCamera(*perspective_, camera, panel.aspect());
-        setIfUsed(*perspective_, "uUvSource", int(source));
-        setIfUsed(*perspective_, "uShowUv", showUv);
-        setIfUsed(*perspective_, "uTiles", kFloorTiles);
-        setAlbedo(*perspective_);
-        inputs_->floor.draw();
-    }
-
     sandbox::Program *unlit_ = nullptr, *flatUnlit_ = nullptr, *outline_ = nullptr, *flatOutline_ = nullptr;
     sandbox::Program *bakeShading_ = nullptr, *live_ = nullptr, *perspective_ = nullptr;
     std::unique_ptr<LabInputs> inputs_;

@@ -4,6 +4,7 @@
 #include "scene/camera_uniforms.h"
 #include "scene/optional_uniform.h"
 #include "scene/shape_meshes.h"
+#include "scene.h"
 
 namespace texture_mapping {
 namespace {
@@ -64,6 +65,29 @@ void drawFlat(const sandbox::Program& program, const sandbox::GpuMesh& mesh, boo
     sandbox::scene::setIfUsed(program, "uBilinearByHand", byHand);
     setAlbedo(program);
     mesh.draw();
+}
+
+void drawTextureSpace(const sandbox::Program& flat, const sandbox::Program& outline, const sandbox::Texture2D& texture,
+                      const sandbox::GpuMesh& square, const sandbox::GpuMesh& mesh, const sandbox::GpuMesh& outlined,
+                      const sandbox::scene::Panel& panel) {
+    texture.bind(kAlbedoUnit);
+    sandbox::scene::setFittedViewport(panel, float(texture.width()) / float(texture.height()));
+    glDisable(GL_DEPTH_TEST);
+    drawFlat(flat, square, false);
+    drawOutline(outline, mesh, kLayoutColour);
+    drawHighlight(outline, outlined, kOutlineColour);
+    glEnable(GL_DEPTH_TEST);
+}
+
+void drawFloor(const sandbox::Program& program, const sandbox::GpuMesh& floor, const sandbox::OrbitCamera& camera,
+               const sandbox::scene::Panel& panel, UvSource source, bool showUv) {
+    program.use();
+    sandbox::scene::setCamera(program, camera, panel.aspect());
+    sandbox::scene::setIfUsed(program, "uUvSource", int(source));
+    sandbox::scene::setIfUsed(program, "uShowUv", showUv);
+    sandbox::scene::setIfUsed(program, "uTiles", kFloorTiles);
+    setAlbedo(program);
+    floor.draw();
 }
 
 }  // namespace texture_mapping

@@ -7,6 +7,7 @@
 #include "geometry/gpu_mesh.h"
 #include "scene/panels.h"
 #include "shader/program.h"
+#include "texture/texture.h"
 
 namespace texture_mapping {
 
@@ -34,5 +35,16 @@ void drawHighlight(const sandbox::Program& program, const sandbox::GpuMesh& mesh
 // `mesh` in texture space over the whole viewport, with a program made from
 // texture_space.vert: unlit_textured.frag, the student's bilinear() when byHand.
 void drawFlat(const sandbox::Program& program, const sandbox::GpuMesh& mesh, bool byHand);
+// The spaces view's texture-space panel: `texture` at its own aspect in `panel`, bound to the
+// albedo unit and drawn on `square` with `flat` (drawFlat), and over it `mesh`'s triangles where
+// their uvs put them in kLayoutColour, `outlined` highlighted in kOutlineColour (scene.h), with
+// `outline` (texture_space.vert + unlit.frag).
+void drawTextureSpace(const sandbox::Program& flat, const sandbox::Program& outline, const sandbox::Texture2D& texture,
+                      const sandbox::GpuMesh& square, const sandbox::GpuMesh& mesh, const sandbox::GpuMesh& outlined,
+                      const sandbox::scene::Panel& panel);
+// The perspective view's floor seen by `camera` in `panel` with `program` (perspective.vert and
+// .frag), its uv from `source`, shown as colours when showUv; the texture on the albedo unit.
+void drawFloor(const sandbox::Program& program, const sandbox::GpuMesh& floor, const sandbox::OrbitCamera& camera,
+               const sandbox::scene::Panel& panel, UvSource source, bool showUv);
 
 }  // namespace texture_mapping
