@@ -234,33 +234,40 @@ std::string prairielearnJson(const std::vector<LabResult>& labs, const RunSummar
                                         {"max_points", t.test.points},
                                         {"message", t.passed ? "passed" : t.message},
                                         {"images", json::array()}});
-    // The failing tests' images, in order, while they fit: a test whose images do not is told
-    // where to find them.
+    // The failing tests' images and plots, in order, while they fit: a test whose images or
+    // plot do not is told where to find them.
     size_t bytes = dump(results).size();
     size_t index = 0;
     for (const LabResult& lab : labs)
         for (const TestResult& t : lab.tests) {
             json& test = results["tests"][index++];
             if (t.passed) continue;
+            const auto addIfItFits = [&](const json& images, const std::string& elsewhere) {
+                size_t size = 0;
+                for (const json& image : images) size += image.dump().size() + 1;
+                if (bytes + size + kPrairieLearnSlackBytes > kPrairieLearnMaxBytes) {
+                    test["message"] = test["message"].get<std::string>() + "\n(" + elsewhere + ")";
+                    return;
+                }
+                for (const json& image : images) test["images"].push_back(image);
+                bytes += size;
+            };
             for (const ImageTriple& i : t.images) {
                 json images = json::array();
-                size_t size = 0;
                 for (const auto& [caption, path] : {std::pair<const char*, const std::string&>{"Expected", i.expected},
                                                     {"Yours", i.yours},
                                                     {"Difference", i.diff}}) {
                     const std::string png = readBytes(run.outDir + "/" + path);
-                    if (png.empty()) continue;
-                    images.push_back({{"label", i.label + ": " + caption}, {"url", "data:image/png;base64," + base64(png)}});
-                    size += images.back().dump().size() + 1;
+                    if (!png.empty())
+                        images.push_back({{"label", i.label + ": " + caption}, {"url", "data:image/png;base64," + base64(png)}});
                 }
-                if (bytes + size + kPrairieLearnSlackBytes > kPrairieLearnMaxBytes) {
-                    test["message"] = test["message"].get<std::string>() + "\n(" + i.label +
-                                      ": the images are in report.html; they would not fit PrairieLearn's 1 MB)";
-                    continue;
-                }
-                for (auto& image : images) test["images"].push_back(image);
-                bytes += size;
+                addIfItFits(images, i.label + ": the images are in report.html; they would not fit PrairieLearn's 1 MB");
             }
+            for (const FunctionPlot& plot : t.plots)
+                addIfItFits(json::array({{{"label", plotCaption(plot)},
+                                          {"url", "data:image/svg+xml;base64," + base64(plotSvg(plot))}}}),
+                            plot.function + ": the plot of yours against expected is in report.html; it would not fit "
+                                            "PrairieLearn's 1 MB");
         }
     return dump(results);
 }

@@ -61,8 +61,8 @@ std::string runOutput(const std::vector<LabResult>& labs, const RunSummary& run)
 // Gradescope: hidden tests are after_published; each test's images are in its extra_data.
 std::string gradescopeJson(const std::vector<LabResult>& labs, const RunSummary& run);
 // PrairieLearn: score in 0..1, points per test, the failing tests' Expected | Yours |
-// Difference as data URLs while the file stays under kPrairieLearnMaxBytes; not gradable when
-// nothing was submitted.
+// Difference and plots (plot_svg.h, as SVG) as data URLs while the file stays under
+// kPrairieLearnMaxBytes; not gradable when nothing was submitted.
 inline constexpr std::size_t kPrairieLearnMaxBytes = 1024 * 1024;
 std::string prairielearnJson(const std::vector<LabResult>& labs, const RunSummary& run);
 // GitHub Classroom's command-grader result (its reporter reads it base64-encoded).

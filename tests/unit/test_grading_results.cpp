@@ -103,6 +103,72 @@ TEST(GradingResults, PrairieLearnScoreIsAShareAndNothingSubmittedIsNotGradable) 
     EXPECT_EQ(none["format_errors"][0], "shaders/01_diffuse/diffuse.glsl");
 }
 
+namespace {
+
+// RFC 4648 base64 back to bytes: the oracle for what a data URL holds.
+std::string fromBase64(const std::string& text) {
+    const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string bytes;
+    unsigned bits = 0, count = 0;
+    for (char c : text) {
+        if (c == '=') break;
+        bits = (bits << 6) | unsigned(alphabet.find(c));
+        if ((count += 6) >= 8) bytes += char((bits >> (count -= 8)) & 0xffu);
+    }
+    return bytes;
+}
+
+// A plot of `points` points of lambertDiffuse against n·l, every other one wrong.
+FunctionPlot diffusePlot(int points) {
+    FunctionPlot plot;
+    plot.function = "lambertDiffuse";
+    plot.xLabel = "n·l";
+    plot.yLabel = "Ld / (kd I / r²)";
+    plot.cases = plot.candidates = points;
+    for (int k = 0; k < points; ++k) {
+        const float x = float(k) / float(points);
+        plot.points.push_back({x, x, k % 2 ? x : -x, k % 2 == 0});
+        plot.wrongCases += k % 2 == 0;
+    }
+    return plot;
+}
+
+}  // namespace
+
+TEST(GradingResults, PrairieLearnShowsAFailingFunctionTestsPlotAsSvg) {
+    std::vector<LabResult> labs = sampleLabs();
+    labs[0].tests[0].plots.push_back(diffusePlot(10));  // a passing test: no plot shown
+    labs[0].tests[1].plots.push_back(diffusePlot(10));
+    const auto json = nlohmann::json::parse(prairielearnJson(labs, {}));
+    EXPECT_TRUE(json["tests"][0]["images"].empty());
+    ASSERT_EQ(json["tests"][1]["images"].size(), 1u) << "the PNGs are not there (no out folder): only the plot";
+    const auto& image = json["tests"][1]["images"][0];
+    EXPECT_NE(image["label"].get<std::string>().find("lambertDiffuse"), std::string::npos);
+    const std::string url = image["url"], prefix = "data:image/svg+xml;base64,";
+    ASSERT_EQ(url.substr(0, prefix.size()), prefix);
+    const std::string svg = fromBase64(url.substr(prefix.size()));
+    EXPECT_EQ(svg.substr(0, 40), "<svg xmlns=\"http://www.w3.org/2000/svg\" ");
+    EXPECT_NE(svg.find("</svg>"), std::string::npos);
+}
+
+TEST(GradingResults, PrairieLearnPlotsThatDoNotFitAreNamedInTheMessage) {
+    constexpr int kTests = 200;  // of the largest plots: far more than 1 MB of them
+    LabResult lab{1, "01_diffuse", {}};
+    for (int k = 0; k < kTests; ++k) {
+        lab.tests.push_back(result("Lab01", "Case" + std::to_string(k), 1, false, "wrong"));
+        lab.tests.back().plots.push_back(diffusePlot(int(kMaxPlotPoints)));
+    }
+    const std::string text = prairielearnJson({lab}, {});
+    EXPECT_LE(text.size(), kPrairieLearnMaxBytes);
+    const auto json = nlohmann::json::parse(text);
+    EXPECT_EQ(json["tests"][0]["images"].size(), 1u) << "the first plots fit";
+    const auto& last = json["tests"][kTests - 1];
+    EXPECT_TRUE(last["images"].empty());
+    EXPECT_NE(last["message"].get<std::string>().find("lambertDiffuse: the plot of yours against expected is in report.html"),
+              std::string::npos)
+        << last["message"];
+}
+
 TEST(GradingResults, ClassroomResultSumsScores) {
     const auto json = nlohmann::json::parse(classroomJson(sampleLabs(), {}));
     EXPECT_EQ(json["version"], 1);
