@@ -3,8 +3,9 @@
 // headless frames, and writing the views. A lab is a subclass of Lab, registered with
 // SANDBOX_LAB (app/lab_registry.h); labs/lab_main.cpp hands it to runLab().
 //
-// The lab draws "to the screen" with app.bindScreen(): the window's framebuffer, or headless
-// a framework-owned FBO of the same size, so the lab's code is the same in both modes.
+// The lab draws "to the screen" with app.bindScreen(): the window's framebuffer (the part of
+// it beside the panel, while the panel is shown), or headless a framework-owned FBO of the
+// same size, so the lab's code is the same in both modes.
 #include <deque>
 #include <memory>
 #include <optional>
