@@ -424,16 +424,17 @@ void WindowLoop::run() {
         // picture contains the panel. The window shows the scene beside the panel.
         const bool lastFrame = app_.options_.frames > 0 && app_.frame_ + 1 >= app_.options_.frames;
         const bool saving = screenshot_ || lastFrame;
+        const int beside = besidePanel();
         if (!overlay_.empty()) {
-            overlay_.draw(windowWidth_, windowHeight_, besidePanel());
+            overlay_.draw(windowWidth_, windowHeight_, beside);
             ++app_.frame_;
         } else {
-            drawScene(saving ? 0 : besidePanel());
+            drawScene(saving ? 0 : beside);
         }
         if (saving) {
             save();
             screenshot_ = false;
-            if (!lastFrame && overlay_.empty() && besidePanel() > 0) drawScene(besidePanel());
+            if (!lastFrame && overlay_.empty() && beside > 0) drawScene(beside);
         }
         drawPanel(finished);
         if (finished) {

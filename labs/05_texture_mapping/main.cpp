@@ -29,7 +29,6 @@ using namespace texture_mapping;
 constexpr const char* kTexturedVertexShader = "05_texture_mapping/textured.vert";
 constexpr const char* kTextureSpaceVertexShader = "05_texture_mapping/texture_space.vert";
 constexpr const char* kBakeFragmentShader = "05_texture_mapping/bake.frag";  // untextured Blinn-Phong
-constexpr int kAlbedoUnit = 0;
 
 BarycentricFunctions barycentricFunctions(const sandbox::App& app) {
     if (app.options().solution || !barycentric || !interpolate) return {referenceBarycentric, referenceInterpolate};

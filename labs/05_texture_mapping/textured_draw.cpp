@@ -9,7 +9,6 @@
 namespace texture_mapping {
 namespace {
 
-constexpr int kAlbedoUnit = 0;
 // glPolygonOffset for outlines: a line in front of its own triangle by a few depth steps.
 constexpr float kOutlineOffsetFactor = -1.0f;
 constexpr float kOutlineOffsetUnits = -4.0f;

@@ -14,7 +14,9 @@ namespace texture_mapping {
 // perspective.frag's uUvSource: where the floor's uv comes from.
 enum class UvSource : int { Affine = 0, Yours = 1, Smooth = 2 };
 
-// Points uAlbedo at texture unit 0, where the program reads it (a starter may not).
+// The texture unit the textured programs read uAlbedo from.
+inline constexpr int kAlbedoUnit = 0;
+// Points uAlbedo at kAlbedoUnit, where the program reads it (a starter may not).
 void setAlbedo(const sandbox::Program& program);
 
 // Uses `program` (made from textured.vert) and sets its camera for `panel` and its model
