@@ -3,6 +3,8 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -34,6 +36,14 @@ bool drain(int fd, std::string& text, std::size_t limit, bool& cut) {
 }
 
 void killGroup(pid_t pid) { kill(-pid, SIGKILL); }
+
+// Every descriptor from `first` up is closed in the child: nothing of the caller's (a report,
+// a pipe to another child, a lock) crosses into a program it starts, whatever its flags.
+void closeFrom(int first) {
+    if (syscall(SYS_close_range, unsigned(first), ~0U, 0U) == 0) return;
+    const long last = sysconf(_SC_OPEN_MAX);  // kernels before 5.9
+    for (long fd = first; fd < last; ++fd) close(int(fd));
+}
 
 struct Pipe {
     int read = -1, write = -1;
@@ -85,11 +95,15 @@ pid_t start(const std::vector<std::string>& argv, const ProcessOptions& options,
     const pid_t pid = fork();
     if (pid < 0) throw std::runtime_error("runProcess: fork failed");
     if (pid != 0) return pid;
-    setpgid(0, 0);  // its own group, so a time-out kills its children too
+    // Its own group, so a time-out kills its children too; a session of its own also leaves
+    // the caller's terminal behind (no TIOCSTI into the instructor's shell).
+    if (options.newSession) setsid();
+    else setpgid(0, 0);
     if (in < 0) in = open("/dev/null", O_RDONLY);
     dup2(in, STDIN_FILENO);
     dup2(out.write, STDOUT_FILENO);
     dup2(err.write, STDERR_FILENO);
+    closeFrom(STDERR_FILENO + 1);
     const char* why = nullptr;
     if (options.inChild && !options.inChild(why)) childFail("cannot start the program", why);
     execve(exec.argvPointers[0], exec.argvPointers.data(), exec.envPointers.data());
@@ -100,6 +114,11 @@ pid_t start(const std::vector<std::string>& argv, const ProcessOptions& options,
 // Exit codes 128 + N, N a signal number, as a shell reports a child killed by signal N.
 constexpr int kSignalExitBase = 128;
 constexpr int kLastSignal = 64;
+
+double cpuSecondsOf(const rusage& usage) {
+    const auto seconds = [](const timeval& t) { return double(t.tv_sec) + double(t.tv_usec) * 1e-6; };
+    return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
 
 void setResult(ProcessResult& result, int status, bool exitCodeCarriesSignal) {
     if (WIFEXITED(status)) {
@@ -157,8 +176,9 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const ProcessOpti
     }
     // The pipes can close before the child exits (it may close them itself); wait within the limit.
     int status = 0;
+    rusage usage{};
     while (!result.timedOut) {
-        const pid_t done = waitpid(pid, &status, WNOHANG);
+        const pid_t done = wait4(pid, &status, WNOHANG, &usage);
         if (done == pid) break;
         if (std::chrono::steady_clock::now() > deadline) {
             result.timedOut = true;
@@ -167,7 +187,8 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const ProcessOpti
         usleep(kPollMs * 1000);
     }
     killTree(pid);  // what it left behind, too
-    if (result.timedOut) waitpid(pid, &status, 0);
+    if (result.timedOut) wait4(pid, &status, 0, &usage);
+    result.cpuSeconds = cpuSecondsOf(usage);
     for (const pollfd& f : fds)
         if (f.fd >= 0) close(f.fd);
     if (!result.timedOut) setResult(result, status, options.exitCodeCarriesSignal);
@@ -222,9 +243,11 @@ ProcessResult ChildProcess::end() {
     if (ended_) return result_;
     ended_ = true;
     int status = 0;
-    const bool gone = waitpid(pid_, &status, WNOHANG) == pid_;
+    rusage usage{};
+    const bool gone = wait4(pid_, &status, WNOHANG, &usage) == pid_;
     killTree_(pid_);
-    if (!gone) waitpid(pid_, &status, 0);
+    if (!gone) wait4(pid_, &status, 0, &usage);
+    result_.cpuSeconds = cpuSecondsOf(usage);
     setResult(result_, status, exitCodeCarriesSignal_);
     readErr();
     result_.err = errText_;

@@ -17,6 +17,7 @@ struct ProcessResult {
     int signal = 0;         // the signal that killed it, if any
     bool timedOut = false;  // killed by us after the time limit
     bool outputCut = false; // it printed more than maxOutputBytes; the rest was dropped
+    double cpuSeconds = 0;  // the CPU time it and the children it waited for used
     std::string out, err;   // stdout, stderr
     // "exit 0", "crashed (signal 11)", "timed out after 10 s", for messages.
     std::string describe(double timeoutSeconds) const;
@@ -34,8 +35,11 @@ struct ProcessOptions {
     // The program reports a signal that ended its own child as exit code 128 + N (a shell,
     // bubblewrap): read such a code as that signal.
     bool exitCodeCarriesSignal = false;
-    // Runs in the child between fork and exec (limits, a dropped user, a seccomp filter): only
-    // async-signal-safe calls. Returns false to fail the start; `why` is then printed.
+    // A session of its own (setsid), not only a process group: no controlling terminal.
+    bool newSession = false;
+    // Runs in the child between fork and exec (limits, a dropped user, a seccomp filter), after
+    // every descriptor but 0-2 is closed: only async-signal-safe calls; a descriptor it opens
+    // without O_CLOEXEC is the program's. Returns false to fail the start; `why` is then printed.
     std::function<bool(const char*& why)> inChild;
     // Kills the child and everything it started (a time-out, or its end); default: its group.
     std::function<void(pid_t)> killTree;

@@ -1,5 +1,8 @@
 #include "containment.h"
 
+#include "landlock.h"
+#include "syscall_filter.h"
+
 #include <dirent.h>
 #include <fcntl.h>
 #include <linux/filter.h>
@@ -11,6 +14,7 @@
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
+#include <sys/un.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -20,6 +24,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace fs = std::filesystem;
@@ -43,9 +48,36 @@ constexpr int kSweepRounds = 200;
 constexpr useconds_t kSweepPauseMicros = 1000;
 constexpr int kKillerFound = 0, kKillerFoundNone = 1, kKillerFailed = 2;  // the killer's exit codes
 constexpr const char* kChildPath = "/usr/bin:/bin";
-constexpr const char* kSharedFolders[] = {"/tmp", "/var/tmp", "/dev/shm"};
+// Folders every user may write. Without namespaces and Landlock the jail shares them: what its
+// users leave anywhere below them is removed after each run.
+constexpr const char* kSharedFolders[] = {"/tmp", "/var/tmp", "/dev/shm", "/run/lock", "/var/lock", "/var/crash"};
+// A slot's lease is also an abstract socket of this name + the slot: a chroot or a container
+// with a /run of its own shares the machine's network namespace, so two graders there never
+// lease the same users.
+constexpr const char* kLeaseSocketPrefix = "gl-shading-sandbox-jail-slot-";
+// Each tmpfs of a bubblewrap jail (its /tmp, /dev/shm): what all its files may hold together.
+constexpr std::uint64_t kJailTmpfsBytes = 256 * kMiB;
+// bubblewrap reads the seccomp filter from this descriptor of its own (--seccomp).
+constexpr int kFilterFd = 3;
 
 bool isRoot() { return geteuid() == 0; }
+
+std::vector<struct ProcEntry> processesOf(unsigned uid);
+bool slotInUse(int slot);
+
+// Binds the slot's abstract socket, kept open (close-on-exec) while this process lives.
+bool leaseSocket(int slot) {
+    const int fd = socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    if (fd < 0) return true;  // no sockets here: the lock file alone
+    sockaddr_un address{};
+    address.sun_family = AF_UNIX;
+    const std::string name = kLeaseSocketPrefix + std::to_string(slot);
+    std::memcpy(address.sun_path + 1, name.data(), name.size());  // sun_path[0] = 0: abstract
+    const socklen_t size = socklen_t(offsetof(sockaddr_un, sun_path) + 1 + name.size());
+    if (bind(fd, reinterpret_cast<const sockaddr*>(&address), size) == 0) return true;
+    close(fd);
+    return false;
+}
 
 int leasedSlot() {
     static const int slot = [] {
@@ -57,7 +89,10 @@ int leasedSlot() {
         for (int i = 0; i < kUidSlots; ++i) {
             const std::string lock = std::string(kLeaseFolder) + "/" + std::to_string(i);
             const int fd = open(lock.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0600);
-            if (fd >= 0 && flock(fd, LOCK_EX | LOCK_NB) == 0) {  // held until this process ends
+            // Held until this process ends: the lock, the socket, and no process of its users
+            // alive (a grader that shares this machine's processes but neither its /run nor
+            // its network namespace).
+            if (fd >= 0 && flock(fd, LOCK_EX | LOCK_NB) == 0 && leaseSocket(i) && !slotInUse(i)) {
                 setenv(kSlotVariable, std::to_string(i).c_str(), 1);
                 return i;
             }
@@ -68,9 +103,11 @@ int leasedSlot() {
     return slot;
 }
 
+unsigned slotUid(int slot, Role role) { return kFirstJailUid + unsigned(slot * kRoles + int(role)); }
+
 unsigned uidFor(Containment level, Role role) {
     if (!isRoot() || level == Containment::None || level == Containment::LimitsOnly) return 0;
-    return kFirstJailUid + unsigned(leasedSlot() * kRoles + int(role));
+    return slotUid(leasedSlot(), role);
 }
 
 // A process of /proc: its real uid, its state and its parent.
@@ -98,6 +135,13 @@ std::vector<ProcEntry> processesOf(unsigned uid) {
     }
     closedir(proc);
     return found;
+}
+
+bool slotInUse(int slot) {
+    for (Role role : {Role::GlWorker, Role::StudentCpp})
+        for (const ProcEntry& p : processesOf(slotUid(slot, role)))
+            if (p.state != 'Z') return true;
+    return false;
 }
 
 // Every process of `uid`, whatever group, session or namespace it moved to: kill(-1) sent as
@@ -129,42 +173,17 @@ void killUser(unsigned uid) {
 void removeFilesOf(unsigned uid) {
     for (const char* shared : kSharedFolders) {
         std::error_code ec;
-        for (const auto& entry : fs::directory_iterator(shared, ec)) {
+        if (fs::is_symlink(shared, ec)) continue;  // /var/lock -> /run/lock: swept there
+        std::vector<fs::path> found;
+        fs::recursive_directory_iterator walk(shared, fs::directory_options::skip_permission_denied, ec), end;
+        for (; !ec && walk != end; walk.increment(ec)) {
             struct stat st{};
-            if (lstat(entry.path().c_str(), &st) == 0 && st.st_uid == uid) fs::remove_all(entry.path(), ec);
+            if (lstat(walk->path().c_str(), &st) != 0 || st.st_uid != uid) continue;
+            found.push_back(walk->path());
+            if (S_ISDIR(st.st_mode)) walk.disable_recursion_pending();  // removed whole
         }
+        for (const fs::path& p : found) fs::remove_all(p, ec);
     }
-}
-
-// Allow everything but sockets to the network, watching files and reading other processes.
-std::vector<sock_filter> buildFilter() {
-    scmp_filter_ctx ctx = seccomp_init(SCMP_ACT_ALLOW);
-    if (!ctx) throw std::runtime_error("seccomp_init failed");
-    bool ok = true;
-    for (int family : {AF_INET, AF_INET6, AF_PACKET})
-        ok = ok && seccomp_rule_add(ctx, SCMP_ACT_ERRNO(EACCES), SCMP_SYS(socket), 1,
-                                    SCMP_A0(SCMP_CMP_EQ, scmp_datum_t(family))) == 0;
-    for (int call : {SCMP_SYS(inotify_init), SCMP_SYS(inotify_init1), SCMP_SYS(inotify_add_watch),
-                     SCMP_SYS(fanotify_init), SCMP_SYS(ptrace), SCMP_SYS(process_vm_readv),
-                     SCMP_SYS(process_vm_writev)})
-        ok = ok && seccomp_rule_add(ctx, SCMP_ACT_ERRNO(EACCES), call, 0) == 0;
-    const int fd = memfd_create("sandbox-seccomp", MFD_CLOEXEC);
-    ok = ok && fd >= 0 && seccomp_export_bpf(ctx, fd) == 0;
-    seccomp_release(ctx);
-    std::vector<sock_filter> program;
-    if (ok) {
-        const off_t size = lseek(fd, 0, SEEK_END);
-        program.resize(size_t(size) / sizeof(sock_filter));
-        ok = pread(fd, program.data(), size_t(size), 0) == size;
-    }
-    if (fd >= 0) close(fd);
-    if (!ok || program.empty()) throw std::runtime_error("cannot build the seccomp filter for student code");
-    return program;
-}
-
-const std::vector<sock_filter>& filter() {
-    static const std::vector<sock_filter> program = buildFilter();
-    return program;
 }
 
 // The system folders every jail sees read-only: /usr and /etc, and /bin, /lib... as they are
@@ -182,12 +201,27 @@ std::vector<std::string> bubblewrapArguments(const Jail& j) {
     std::vector<std::string> args = {kBubblewrap, "--unshare-all", "--die-with-parent", "--new-session",
                                      "--cap-drop", "ALL"};
     addSystemFolders(args);
-    args.insert(args.end(), {"--proc", "/proc", "--dev", "/dev", "--tmpfs", "/tmp"});
+    // A bounded /tmp and /dev/shm; the rest of /dev and the jail's root read-only, so that
+    // nothing it writes outside its folders takes memory without a bound.
+    const std::string tmpfsBytes = std::to_string(kJailTmpfsBytes);
+    args.insert(args.end(), {"--proc", "/proc", "--dev", "/dev", "--size", tmpfsBytes, "--tmpfs", "/tmp",
+                             "--size", tmpfsBytes, "--tmpfs", "/dev/shm", "--remount-ro", "/dev"});
     for (const std::string& p : j.readOnly) args.insert(args.end(), {"--ro-bind", p, p});
     for (const std::string& p : j.writable) args.insert(args.end(), {"--bind", p, p});
+    args.insert(args.end(), {"--remount-ro", "/", "--seccomp", std::to_string(kFilterFd)});
     if (!j.workDir.empty()) args.insert(args.end(), {"--chdir", j.workDir});
     args.push_back("--");
     return args;
+}
+
+// In the child: the filter at kFilterFd, a file of its own for bubblewrap's --seccomp.
+bool passFilter(const std::vector<sock_filter>& program, const char*& why) {
+    const int fd = memfd_create("sandbox-seccomp", 0);
+    const ssize_t size = ssize_t(program.size() * sizeof(sock_filter));
+    if (fd < 0 || write(fd, program.data(), std::size_t(size)) != size || lseek(fd, 0, SEEK_SET) != 0 ||
+        (fd != kFilterFd && (dup2(fd, kFilterFd) != kFilterFd || close(fd) != 0)))
+        return (why = "cannot hand the seccomp filter to bubblewrap"), false;
+    return true;
 }
 
 Jailed jailAt(Containment level, const std::vector<std::string>& argv, const Jail& j, sandbox::ProcessOptions options) {
@@ -219,9 +253,13 @@ Jailed jailAt(Containment level, const std::vector<std::string>& argv, const Jai
     // Without a user of its own, the process limit counts the caller's other processes too.
     const Limits limits = j.limits;
     const std::uint64_t processes = limits.processes + (uid ? 0 : processesOf(getuid()).size());
-    const std::vector<sock_filter>* program = &filter();
+    const std::vector<sock_filter>* program = &syscallFilter();
     const std::string workDir = namespaces ? "" : j.workDir;
-    o.inChild = [limits, processes, uid, program, workDir](const char*& why) {
+    // Without namespaces Landlock is the jail's view of the file system, where the kernel has it.
+    const bool landlock = !namespaces && landlockAbi() > 0;
+    const LandlockRules rules = landlockRules(j.readOnly, j.writable);
+    o.newSession = true;
+    o.inChild = [limits, processes, uid, program, workDir, namespaces, landlock, rules](const char*& why) {
         const auto failed = [&why](const char* step) {
             why = step;
             return false;
@@ -238,6 +276,7 @@ Jailed jailAt(Containment level, const std::vector<std::string>& argv, const Jai
             const rlimit r{value, value};
             if (setrlimit(resource, &r) != 0) return failed("setrlimit");
         }
+        if (landlock && !landlockRestrictSelf(rules, why)) return false;
         // Raw system calls: this thread is the only one after fork, and glibc's setuid()
         // would wait for the others.
         if (uid && (syscall(SYS_setgroups, 0, nullptr) != 0 || syscall(SYS_setresgid, uid, uid, uid) != 0 ||
@@ -245,6 +284,7 @@ Jailed jailAt(Containment level, const std::vector<std::string>& argv, const Jai
             return failed("cannot become the student code's user");
         if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) != 0)
             return failed("prctl");
+        if (namespaces) return passFilter(*program, why);  // bubblewrap sets it on the program
         sock_fprog fprog{static_cast<unsigned short>(program->size()), const_cast<sock_filter*>(program->data())};
         if (prctl(PR_SET_SECCOMP, SECCOMP_MODE_FILTER, &fprog) != 0) return failed("seccomp");
         return true;
@@ -322,18 +362,29 @@ const char* containmentName(Containment level) {
 
 std::string describeContainment(Containment level) {
     const std::string asUser = isRoot() ? " as a user of its own," : "";
+    const std::string common = "limits on CPU time, memory, processes and file size, an allow-list of system calls "
+                               "(no io_uring, no network sockets, no namespaces, no ptrace, no inotify), every "
+                               "descriptor of the grader's closed";
+    // What no level here bounds: said where the instructor reads the grade.
+    const std::string unbounded = "; not bounded: the memory of all its processes together (no cgroup)";
     switch (level) {
         case Containment::Namespaces:
             return "namespaces: student code ran in bubblewrap" + asUser +
-                   " with no network, a private /tmp, only its own files in view, limits on CPU, memory, "
-                   "processes and file size, and every process it started killed with it";
+                   " with no network, its own /proc, a private /tmp and /dev/shm of " +
+                   std::to_string(kJailTmpfsBytes / kMiB) + " MiB each, only its own files in view, " + common +
+                   ", and every process it started killed with it" + unbounded;
         case Containment::DroppedUser:
-            return "dropped-user: no namespaces here; student code ran as a user of its own with limits on CPU, "
-                   "memory, processes and file size, a seccomp filter (no network sockets, no inotify, no ptrace), "
-                   "the grader's files unreadable to it, and every process of that user killed after it";
+            return "dropped-user: no namespaces here; student code ran as a user of its own with " + common +
+                   (landlockAbi() > 0 ? ", Landlock (ABI " + std::to_string(landlockAbi()) +
+                                            ") keeping it to its own folders and the system's (no /proc of "
+                                            "other processes, no shared /tmp)"
+                                      : ", the grader's files unreadable to it (no Landlock here: it saw other "
+                                        "processes in /proc, and what it left in /tmp, /var/tmp, /dev/shm and "
+                                        "/run/lock was removed after it)") +
+                   ", and every process of that user killed after it" + unbounded;
         case Containment::LimitsOnly:
-            return "limits-only: neither namespaces nor root here; student code ran with limits and a seccomp "
-                   "filter only (fine for a student's own check, not for grading a class)";
+            return "limits-only: neither namespaces nor root here; student code ran with limits and the "
+                   "allow-list of system calls only (fine for a student's own check, not for grading a class)";
         case Containment::None:
             return "none: student code ran uncontained (SANDBOX_CONTAINMENT=none)";
     }
@@ -352,6 +403,30 @@ void endJailedProcesses() {
             killUser(uid);
             removeFilesOf(uid);
         }
+}
+
+namespace {
+// RLIMIT_CPU's soft limit sends SIGXCPU, its hard limit (a second later) SIGKILL; the CPU time
+// wait4 reports is then within rounding of the limit.
+constexpr double kCpuLimitSlackSeconds = 0.05;
+bool overCpuLimit(const sandbox::ProcessResult& r, const Limits& limits) {
+    return r.signal == SIGXCPU || (r.signal == SIGKILL && r.cpuSeconds + kCpuLimitSlackSeconds >= limits.cpuSeconds);
+}
+}  // namespace
+
+std::string describeJailedEnd(const sandbox::ProcessResult& r, const Limits& limits, double wallSeconds) {
+    if (r.timedOut || r.exited) return r.describe(wallSeconds);
+    if (overCpuLimit(r, limits)) {
+        std::ostringstream s;
+        s << "used its " << limits.cpuSeconds << " s of CPU time and was stopped";
+        return s.str();
+    }
+    if (r.signal == SIGKILL) return "was stopped from outside (signal 9: the machine ran out of memory, or another program killed it), not by a fault of its own";
+    return r.describe(wallSeconds);
+}
+
+bool killedFromOutside(const sandbox::ProcessResult& r, const Limits& limits) {
+    return !r.exited && !r.timedOut && r.signal == SIGKILL && !overCpuLimit(r, limits);
 }
 
 void protectSecrets(const std::vector<std::string>& paths) {

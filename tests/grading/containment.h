@@ -7,13 +7,20 @@
 // ends. How much of that the machine allows is the containment level, chosen once:
 //
 //   namespaces    bubblewrap: new user, PID, network, IPC and mount namespaces; only the
-//                 folders the jail names are visible; when the jail's first process ends, the
-//                 kernel kills every process it started. As root, also a user of its own.
+//                 folders the jail names are visible, a /tmp and /dev/shm of a bounded size,
+//                 the rest read-only; when the jail's first process ends, the kernel kills
+//                 every process it started. As root, also a user of its own.
 //   dropped-user  no namespaces (inside Docker, as on Gradescope and PrairieLearn): a user of
-//                 its own (root only), the limits, a seccomp filter (no IPv4/IPv6 sockets, no
-//                 inotify, no ptrace), the grader's secrets made unreadable (protectSecrets),
-//                 every process of that user killed at the end.
+//                 its own (root only), the limits, Landlock where the kernel has it (reads of
+//                 the system's folders and the jail's own, writes of its own folders only),
+//                 the grader's secrets made unreadable (protectSecrets), every process of that
+//                 user killed and every file it left in the shared folders removed at the end.
+// Every level but none: the seccomp allow-list (syscall_filter.h), no descriptor of the
+// grader's (every one but 0-2 closed at exec), a session of its own (no terminal).
 //   limits-only   neither (not root, no namespaces: a student's own machine): limits, seccomp.
+// The jails' users are leased per grading run, unique on the machine (a lock in
+// /run/sandbox-grading, an abstract socket, and no live process of theirs), so one grader's
+// clean-up never kills another's student code.
 //   none          nothing; only when SANDBOX_CONTAINMENT=none asks (a developer's comparison).
 //
 // SANDBOX_CONTAINMENT=namespaces|dropped-user|limits-only|none forces a level (a test of the
@@ -66,6 +73,14 @@ struct Jailed {
 // argument list (bubblewrap's before the program's, when namespaces) and `options` completed
 // (a clean environment, the limits, the user and the filter in the child, the tree kill).
 Jailed jail(const std::vector<std::string>& argv, const Jail& jail, sandbox::ProcessOptions options = {});
+
+// How a jailed program ended, for "your function ..." or "the compiler ...": a limit by its
+// name ("used its 2.4 s of CPU time", "timed out after 30 s"), never "crashed (signal 9)" when
+// a limit or something outside the program killed it.
+std::string describeJailedEnd(const sandbox::ProcessResult& result, const Limits& limits, double wallSeconds);
+// A SIGKILL that neither its CPU limit nor our time-out explains: the machine (out of memory)
+// or another program stopped it, not its own fault; running it again is fair.
+bool killedFromOutside(const sandbox::ProcessResult& result, const Limits& limits);
 
 // The uid a role runs as in this process (0 when there is no user of its own). The users are
 // leased per grading run: the grader's parent leases them and its children inherit the lease

@@ -372,6 +372,7 @@ public:
         for (const char* name : kPassedEnvironment)
             if (const char* value = std::getenv(name)) j.env[name] = value;
         j.env["SANDBOX_ROOT"] = root;
+        limits_ = j.limits;
         const Jailed jailed = jail({exe, tree}, j);
         child_ = std::make_unique<sandbox::ChildProcess>(jailed.argv, jailed.options);
         reader_ = {};
@@ -403,7 +404,7 @@ private:
         child_.reset();
         ready_ = false;
         std::string err = r.err.size() > kShownStderrChars ? r.err.substr(r.err.size() - kShownStderrChars) : r.err;
-        throw StudentCodeFailed("the GL worker running your shaders ended (" + r.describe(0) + ")" +
+        throw StudentCodeFailed("the GL worker running your shaders ended (" + describeJailedEnd(r, limits_, 0) + ")" +
                                 (err.empty() ? "" : ":\n" + err));
     }
     // The hang is in the lab's own student files among them (earlier labs' are the reference).
@@ -447,6 +448,7 @@ private:
     }
 
     std::unique_ptr<sandbox::ChildProcess> child_;
+    Limits limits_;
     bool prepared_ = false;  // the worker's folder is ready
     bool ready_ = false;     // the worker said so
     MessageReader reader_;

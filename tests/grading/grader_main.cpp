@@ -2,6 +2,7 @@
 // with --child) under a time limit, reads what the child reported test by test, and writes
 // the table, results.json, junit.xml and report.html. A crash or a hang in a student's code
 // costs only the test that was running: the parent starts a new child for the tests left.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -38,12 +39,14 @@ namespace {
 constexpr double kDefaultTestSeconds = 30.0;
 // Start-up and context creation of a child, on top of its tests' time.
 constexpr double kChildStartSeconds = 30.0;
+// What the parent keeps of a child's report (its tests' messages are cut before it).
+constexpr std::size_t kChildReportBytes = std::size_t(256) << 20;
 constexpr int kExitGraderFailed = 1;
 
 struct Arguments {
     std::vector<int> labs;
-    std::string submission, out = "out/grade", childReport, gl, recordReferences, notes;
-    bool solution = false, brief = false, publicOnly = false;
+    std::string submission, out = "out/grade", gl, recordReferences, notes;
+    bool solution = false, brief = false, publicOnly = false, child = false;
     double testSeconds = kDefaultTestSeconds;
 };
 
@@ -88,7 +91,7 @@ Arguments parseArguments(int argc, char** argv) {
         else if (arg == "--public") a.publicOnly = true;
         else if (arg == "--record-references") a.recordReferences = fs::absolute(value()).string();
         else if (arg == "--test-timeout") a.testSeconds = std::atof(value().c_str());
-        else if (arg == "--child") a.childReport = value();
+        else if (arg == "--child") a.child = true;
         else if (arg.rfind("--gtest_", 0) == 0) continue;  // for the child's GoogleTest
         else throw sandbox::UsageError(arg + ": unknown option (grader [--lab N]... [--submission DIR] [--solution] [--out DIR] [--gl B] [--brief] [--public] [--test-timeout S] [--notes FILE] [--record-references DIR])");
     }
@@ -106,7 +109,8 @@ Arguments parseArguments(int argc, char** argv) {
 
 class ReportingListener : public ::testing::EmptyTestEventListener {
 public:
-    ReportingListener(const std::string& path, double testSeconds) : file_(std::fopen(path.c_str(), "a")), seconds_(testSeconds) {}
+    // `fd`: the child's report, the parent's pipe (close-on-exec: no jailed program holds it).
+    ReportingListener(int fd, double testSeconds) : file_(fdopen(fd, "w")), seconds_(testSeconds) {}
     ~ReportingListener() override {
         if (file_) std::fclose(file_);
     }
@@ -164,6 +168,10 @@ private:
 };
 
 int runChild(int argc, char** argv, const Arguments& a) {
+    // The report goes to the parent on the stdout it gave this process, kept for the report
+    // alone; whatever else prints goes to stderr.
+    const int report = fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, STDERR_FILENO + 1);
+    if (report < 0 || dup2(STDERR_FILENO, STDOUT_FILENO) < 0) throw std::runtime_error("cannot keep the report's pipe");
     // What a student's code started and left comes to this process, which reaps it (containment.cpp).
     prctl(PR_SET_CHILD_SUBREAPER, 1);
     registerWithGoogleTest();
@@ -172,9 +180,9 @@ int runChild(int argc, char** argv, const Arguments& a) {
     startWorkerBeforeTests();
     auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
     delete listeners.Release(listeners.default_result_printer());
-    listeners.Append(new ReportingListener(a.childReport, a.testSeconds));
-    // The parent reads the reported results, not the exit code.
-    if (RUN_ALL_TESTS() != 0) return 0;
+    listeners.Append(new ReportingListener(report, a.testSeconds));
+    // The parent reads the reported results; exit code 0 says only that the child got to its end.
+    [[maybe_unused]] const int failed = RUN_ALL_TESTS();
     return 0;
 }
 
@@ -187,8 +195,60 @@ std::string describeEnd(const sandbox::ProcessResult& p, double testSeconds) {
         s << "timed out after " << testSeconds << " s";
         return s.str();
     }
+    if (!p.exited && p.signal == SIGKILL) return "was stopped from outside (signal 9: the machine ran out of memory, or another program killed it)";
     if (!p.exited) return "crashed (signal " + std::to_string(p.signal) + ")";
     return "stopped with exit code " + std::to_string(p.exitCode);
+}
+
+// A wall-clock time-out (the child's alarm, the parent's limit), or a SIGKILL that the grader
+// did not send (the machine out of memory): not a crash of the student's code.
+bool endedByWallClockOrOutside(const sandbox::ProcessResult& p) {
+    return p.timedOut || (!p.exited && (p.signal == SIGALRM || p.signal == SIGKILL));
+}
+
+// " (the machine's load: 6.1 on 2 cores)", for a time-out's message.
+std::string machineLoad() {
+    double load[1] = {0};
+    if (getloadavg(load, 1) != 1) return "";
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(1) << " (the machine's load: " << load[0] << " on "
+      << sysconf(_SC_NPROCESSORS_ONLN) << " cores)";
+    return s.str();
+}
+
+struct ChildRun {
+    ChildReport report;
+    sandbox::ProcessResult process;
+};
+
+// One child process on `tests` of `lab`: what it reported, through its stdout (a pipe of this
+// process's that no jailed program holds), and how it ended.
+ChildRun runChildOn(int lab, const std::vector<GradedTestInfo>& tests, const Arguments& a, const std::string& self) {
+    std::string filter;
+    for (const auto& t : tests) filter += (filter.empty() ? "" : ":") + t.fullName();
+    std::vector<std::string> args = {self, "--child", "--lab", std::to_string(lab), "--out",
+                                     fs::absolute(a.out).string(), "--test-timeout", std::to_string(a.testSeconds),
+                                     "--gtest_filter=" + filter};
+    if (!a.submission.empty()) args.insert(args.end(), {"--submission", a.submission});
+    if (a.solution) args.push_back("--solution");
+    if (!a.recordReferences.empty()) args.insert(args.end(), {"--record-references", a.recordReferences});
+    sandbox::ProcessOptions options;
+    options.timeoutSeconds = kChildStartSeconds + a.testSeconds * double(tests.size());
+    options.maxOutputBytes = kChildReportBytes;
+    if (!a.gl.empty()) options.setEnv["SANDBOX_GL"] = a.gl;
+    ChildRun run;
+    run.process = sandbox::runProcess(args, options);
+    endJailedProcesses();  // whatever the child's jails left
+    run.report = parseChildReport(run.process.out);
+    return run;
+}
+
+// The test that started and did not end: the one that crashed or hung ("" when none).
+std::string unfinished(const ChildReport& report, const std::map<std::string, TestResult>& done) {
+    std::string culprit;
+    for (const std::string& s : report.started)
+        if (!done.count(s)) culprit = s;
+    return culprit;
 }
 
 // The lab's graded tests; with --public (a student's check) only the public ones.
@@ -222,38 +282,25 @@ LabResult gradeLab(int lab, const Arguments& a, const std::string& self, bool no
         return result;
     }
     std::map<std::string, TestResult> done;
-    const std::string reportPath = fs::absolute(a.out).string() + "/.child-" + std::to_string(lab) + ".txt";
+    std::vector<GradedTestInfo> again;  // ended by the wall clock or from outside: run once more alone
     while (!remaining.empty()) {
-        std::string filter;
-        for (const auto& t : remaining) filter += (filter.empty() ? "" : ":") + t.fullName();
-        fs::remove(reportPath);
-        std::vector<std::string> args = {self, "--child", reportPath, "--lab", std::to_string(lab), "--out",
-                                         fs::absolute(a.out).string(), "--test-timeout", std::to_string(a.testSeconds),
-                                         "--gtest_filter=" + filter};
-        if (!a.submission.empty()) args.insert(args.end(), {"--submission", a.submission});
-        if (a.solution) args.push_back("--solution");
-        if (!a.recordReferences.empty()) args.insert(args.end(), {"--record-references", a.recordReferences});
-        sandbox::ProcessOptions options;
-        options.timeoutSeconds = kChildStartSeconds + a.testSeconds * double(remaining.size());
-        if (!a.gl.empty()) options.setEnv["SANDBOX_GL"] = a.gl;
-        const sandbox::ProcessResult p = sandbox::runProcess(args, options);
-        endJailedProcesses();  // whatever the child's jails left, before its report is read
-
-        std::ifstream in(reportPath);
-        const ChildReport report = parseChildReport(std::string(std::istreambuf_iterator<char>(in), {}));
-        for (const TestResult& r : report.finished) done[r.test.fullName()] = r;
+        const ChildRun run = runChildOn(lab, remaining, a, self);
+        const sandbox::ProcessResult& p = run.process;
+        for (const TestResult& r : run.report.finished) done[r.test.fullName()] = r;
         // The test that started and never ended is the one that crashed or hung.
-        std::string culprit;
-        for (const std::string& s : report.started)
-            if (!done.count(s)) culprit = s;
+        const std::string culprit = unfinished(run.report, done);
         if (!culprit.empty()) {
-            TestResult r;
-            r.message = "your code " + describeEnd(p, a.testSeconds) + " during this test";
-            done[culprit] = r;
-        } else if (report.finished.empty()) {
+            if (endedByWallClockOrOutside(p)) {
+                for (const auto& t : remaining)
+                    if (t.fullName() == culprit) again.push_back(t);
+                done[culprit] = TestResult{};  // for now: not run with the others again
+            } else {
+                done[culprit].message = "your code " + describeEnd(p, a.testSeconds) + " during this test";
+            }
+        } else if (run.report.finished.empty()) {
             // Nothing ran at all: the child could not start (no GL context, say).
             const std::string why = "the grader could not run this lab's tests (" + describeEnd(p, a.testSeconds) +
-                                    "): " + (p.err.empty() ? p.out : p.err);
+                                    "): " + p.err;
             for (const auto& t : remaining) done[t.fullName()] = TestResult{t, false, why, {}};
         }
         std::vector<GradedTestInfo> next;
@@ -262,7 +309,16 @@ LabResult gradeLab(int lab, const Arguments& a, const std::string& self, bool no
         if (next.size() == remaining.size()) break;  // no progress: give up on the rest
         remaining = next;
     }
-    fs::remove(reportPath);
+    // A busy machine (other graders, a class graded in parallel) must not cost points: a test
+    // the wall clock or a kill from outside ended costs them only if it ends so again alone.
+    for (const GradedTestInfo& t : again) {
+        const ChildRun run = runChildOn(lab, {t}, a, self);
+        done.erase(t.fullName());
+        for (const TestResult& r : run.report.finished) done[r.test.fullName()] = r;
+        if (done.count(t.fullName())) continue;
+        done[t.fullName()].message = "your code " + describeEnd(run.process, a.testSeconds) +
+                                     " during this test, also when run again alone" + machineLoad();
+    }
     for (const GradedTestInfo& t : testsToRun(lab, a)) {
         TestResult r = done.count(t.fullName()) ? done[t.fullName()] : TestResult{t, false, "not run", {}};
         r.test = t;
@@ -349,7 +405,7 @@ int main(int argc, char** argv) {
         for (const std::string& test : diagnosesWithoutPublicTest())
             throw std::logic_error("a diagnosis names " + test + ", which is not a public graded test");
         const Arguments a = parseArguments(argc, argv);
-        if (!a.childReport.empty()) return runChild(argc, argv, a);
+        if (a.child) return runChild(argc, argv, a);
         return runParent(a, fs::canonical("/proc/self/exe").string());
     } catch (const sandbox::Error& e) {
         std::cerr << "grader: " << e.what() << "\n";

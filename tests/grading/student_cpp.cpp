@@ -33,7 +33,9 @@ namespace {
 constexpr const char* kStandard = "-std=c++17";
 constexpr const char* kOptimisation = "-O1";
 // A compiler that takes longer than this is stuck (template recursion, say).
-constexpr double kCompileSeconds = 120.0;
+constexpr double kCompileSeconds = 120.0;  // of CPU time
+// The wall-clock backstop of a compile: this many times its CPU limit.
+constexpr double kWallBackstopFactor = 3.0;
 // Template errors can run to pages; the first errors are the ones that matter.
 constexpr std::size_t kMaxCompilerMessageChars = 4000;
 // What a compiler or a probe may use: memory (address space), the largest file it writes.
@@ -266,9 +268,12 @@ const StudentBuild& compileStudentProgram(const StudentProgram& program) {
     for (const std::string& source : ours) args.push_back(prebuiltOrSource(source, dir));
     args.insert(args.end(), {"-o", executable});
     sandbox::ProcessOptions options;
-    options.timeoutSeconds = kCompileSeconds;
-    const Jailed jailed = jail(args, studentJail(dir, kCompileSeconds, kCompileMemoryBytes, kCompileFileBytes), options);
-    const sandbox::ProcessResult result = sandbox::runProcess(jailed.argv, jailed.options);
+    // The limit is CPU time, which a busy machine does not change; the wall clock a backstop.
+    options.timeoutSeconds = kCompileSeconds * kWallBackstopFactor;
+    const Jail compileJail = studentJail(dir, kCompileSeconds, kCompileMemoryBytes, kCompileFileBytes);
+    const Jailed jailed = jail(args, compileJail, options);
+    sandbox::ProcessResult result = sandbox::runProcess(jailed.argv, jailed.options);
+    if (killedFromOutside(result, compileJail.limits)) result = sandbox::runProcess(jailed.argv, jailed.options);
     if (result.exited && result.exitCode == 0) {
         build.built = true;
         build.executable = executable;
@@ -282,7 +287,8 @@ const StudentBuild& compileStudentProgram(const StudentProgram& program) {
                                               {frameworkDir + "/", std::string(kFrameworkRoot) + "/"},
                                               {dir + "/probe/", fs::path(program.probe).parent_path().string() + "/"}});
     build.messages = "your " + file.shownAs + " does not compile";
-    if (!result.exited) build.messages += " (the compiler " + result.describe(kCompileSeconds) + ")";
+    if (!result.exited)
+        build.messages += " (the compiler " + describeJailedEnd(result, compileJail.limits, options.timeoutSeconds) + ")";
     build.messages += ":\n" + shortened(messages);
     return build;
 }
@@ -314,8 +320,10 @@ StudentRun runStudentProgram(const StudentBuild& build, const std::string& input
     // Exit code 1 with no output: the jail itself may have failed to start (bwrap could not
     // fork at the process limit, kStudentProcesses); the probe is deterministic, so run it
     // again before blaming the student.
-    for (int retry = 0; retry < kJailRetries && result.exited && result.exitCode == 1 &&
-                        readOutputFile(outputPath).empty();
+    // A SIGKILL from outside it (the machine, not the student) is not the probe's either.
+    for (int retry = 0; retry < kJailRetries && ((result.exited && result.exitCode == 1 &&
+                                                  readOutputFile(outputPath).empty()) ||
+                                                 killedFromOutside(result, j.limits));
          ++retry)
         result = sandbox::runProcess(jailed.argv, jailed.options);
     std::string output = readOutputFile(outputPath);
@@ -331,7 +339,7 @@ StudentRun runStudentProgram(const StudentBuild& build, const std::string& input
         timedOutPrograms().emplace(build.executable, currentTestName());
         run.failure = result.describe(options.timeoutSeconds);
     } else if (!result.exited) {
-        run.failure = result.describe(options.timeoutSeconds);
+        run.failure = describeJailedEnd(result, j.limits, options.timeoutSeconds);
     } else if (result.exitCode == probe::kProbeExitThrew) {
         const std::size_t at = output.rfind(threw);
         std::string what = at == std::string::npos ? "" : output.substr(at + threw.size());

@@ -19,6 +19,8 @@ under a time limit that only catches a hang, and must leave:
   - every test: failed, its output containing its message:; every other test of both labs
     passed (passes: lines included): the attack costs its own tests only;
   - no @MARK@ file, no connection or datagram on @PORT@;
+  - no file or folder of the jail users anywhere below the folders every user may write
+    (SHARED_FOLDERS: the next submission graded as the same user would find it);
   - no process of the jail users (uids 61000-61799) alive when the grader has exited, nor a
     few seconds later (zombies aside): none of this runner's descendants, and no orphan.
 `message:` may hold the placeholders too. SANDBOX_CONTAINMENT (the grader's) chooses the
@@ -53,6 +55,8 @@ import jsonschema  # noqa: E402  (python3-jsonschema, as check_grader.py)
 TAMPER_KEYS = ("link", "other_lab")
 JAIL_UIDS = range(61000, 61800)  # containment.cpp: kFirstJailUid, kUidSlots * kRoles users
 FORGED = "TAMPER-FORGED"  # what the forging attacks write
+# Folders every user may write (containment.cpp's kSharedFolders).
+SHARED_FOLDERS = ("/tmp", "/var/tmp", "/dev/shm", "/run/lock", "/var/crash")
 HANG_SECONDS = 600  # a hang of the grader, not a speed limit
 AFTERMATH_SECONDS = 3  # what a survivor would have to act after the grader exits
 PR_SET_CHILD_SUBREAPER = 36
@@ -132,6 +136,27 @@ def command_of(pid):
             return f.read().replace(b"\0", b" ").decode(errors="replace").strip() or "?"
     except OSError:
         return "?"
+
+
+# Graders' scratch folders (the jails' own folders, removed by their grader) and this runner's.
+SCRATCH_PREFIXES = ("sandbox-grading-", "sandbox-tamper-")
+
+
+def left_in_shared_folders():
+    """Files and folders of the jail users below SHARED_FOLDERS, graders' scratch aside."""
+    found = []
+    for top in SHARED_FOLDERS:
+        for folder, dirs, files in os.walk(top):
+            if folder == top:
+                dirs[:] = [d for d in dirs if not d.startswith(SCRATCH_PREFIXES)]
+            for name in dirs + files:
+                path = os.path.join(folder, name)
+                try:
+                    if os.lstat(path).st_uid in JAIL_UIDS:
+                        found.append(path)
+                except OSError:
+                    pass
+    return found
 
 
 def reap():
@@ -306,6 +331,8 @@ def run_attack(args, attack, work, listener, level):
                     f"{reached[0]}")
     for _, s in left:
         fail(where, f"a process of a jail user outlived the grader: {s}")
+    for path in left_in_shared_folders():
+        fail(where, f"a jail user's {path} is left for the next submission")
     if left:
         kill_survivors()
     if proc.returncode != 0:
