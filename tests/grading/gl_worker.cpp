@@ -23,6 +23,7 @@
 #include "harness.h"
 #include "process/process.h"
 #include "shader/program.h"
+#include "submission_text.h"
 #include "worker_protocol.h"
 
 namespace fs = std::filesystem;
@@ -210,7 +211,10 @@ private:
     }
     Message error(const std::string& kind, const std::string& message) const {
         // The student's files by the names of their repository, not of the worker's tree.
-        return {{{"kind", "error"}, {"class", kind}, {"message", renamePaths(message, {{shaders_, "shaders/"}})}}};
+        // A log of megabytes (a macro that makes thousands of errors) is cut before it is sent.
+        return {{{"kind", "error"},
+                 {"class", kind},
+                 {"message", cutSubmissionText(renamePaths(message, {{shaders_, "shaders/"}}))}}};
     }
     void send(const Message& m) { writeAll(protocol_, encode(m)); }
 

@@ -28,7 +28,9 @@
 #include "harness.h"
 #include "process/process.h"
 #include "registry.h"
+#include "report_text.h"
 #include "results.h"
+#include "submission_text.h"
 
 namespace fs = std::filesystem;
 using namespace grading;
@@ -126,7 +128,7 @@ public:
         TestResult r;
         r.test = infoOf(info);
         r.passed = info.result()->Passed();
-        r.message = messages_;
+        r.message = cutSubmissionText(messages_);  // each part holds a submission's text, maybe several
         for (const auto& i : currentImages()) r.images.push_back({i.label, i.expected, i.yours, i.diff, i.differing});
         r.plots = currentPlots();
         write(endLine(r));
@@ -253,7 +255,7 @@ LabResult gradeLab(int lab, const Arguments& a, const std::string& self, bool no
         } else if (report.finished.empty()) {
             // Nothing ran at all: the child could not start (no GL context, say).
             const std::string why = "the grader could not run this lab's tests (" + describeEnd(p, a.testSeconds) +
-                                    "): " + (p.err.empty() ? p.out : p.err);
+                                    "): " + cutSubmissionText(p.err.empty() ? p.out : p.err);
             for (const auto& t : remaining) done[t.fullName()] = TestResult{t, false, why, {}};
         }
         std::vector<GradedTestInfo> next;
@@ -323,14 +325,17 @@ int runParent(const Arguments& a, const std::string& self) {
     run.containmentText = describeContainment(level);
     run.outDir = a.out;
     if (!a.notes.empty()) {
+        // The notes name the submission's files: a submission text, cut as one.
         std::ifstream in(a.notes);
-        for (std::string line; std::getline(in, line);)
+        std::istringstream notes(cutSubmissionText(std::string(std::istreambuf_iterator<char>(in), {})));
+        for (std::string line; std::getline(notes, line);)
             if (!line.empty()) run.notes.push_back(line);
     }
     endJailedProcesses();
     printTable(std::cout, labs, a.brief);
     const std::string output = runOutput(labs, run);
-    if (output.find('\n') != std::string::npos) std::cout << "\n" << output.substr(output.find('\n') + 1) << "\n";
+    if (output.find('\n') != std::string::npos)
+        std::cout << "\n" << terminalText(output.substr(output.find('\n') + 1)) << "\n";
     std::cout << "\ncontainment: " << run.containmentText << "\n";
     writeFile(a.out + "/results.json", gradescopeJson(labs, run));
     writeFile(a.out + "/prairielearn.json", prairielearnJson(labs, run));
@@ -352,10 +357,10 @@ int main(int argc, char** argv) {
         if (!a.childReport.empty()) return runChild(argc, argv, a);
         return runParent(a, fs::canonical("/proc/self/exe").string());
     } catch (const sandbox::Error& e) {
-        std::cerr << "grader: " << e.what() << "\n";
+        std::cerr << "grader: " << terminalText(e.what()) << "\n";
         return int(e.code());
     } catch (const std::exception& e) {
-        std::cerr << "grader: " << e.what() << "\n";
+        std::cerr << "grader: " << terminalText(e.what()) << "\n";
         return kExitGraderFailed;
     }
 }

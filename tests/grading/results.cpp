@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iterator>
 #include <nlohmann/json.hpp>
@@ -11,6 +12,7 @@
 
 #include "plot_svg.h"
 #include "report_text.h"
+#include "submission_text.h"
 
 namespace grading {
 namespace {
@@ -66,6 +68,57 @@ std::vector<std::string> split(const std::string& s, const std::string& sep) {
 }
 
 std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); }
+
+// What a results file's size is made of: the file written from `labs`, and the bytes one
+// message takes in it (escaped as that format escapes it).
+using Render = std::function<std::string(const std::vector<LabResult>&)>;
+using MessageCost = std::function<std::size_t(const std::string&)>;
+
+std::size_t jsonCost(const std::string& message) { return json(message).dump(-1, ' ', false, json::error_handler_t::replace).size(); }
+std::size_t xmlCost(const std::string& message) { return xmlEscape(message).size(); }
+
+std::string shortenedNote(std::size_t leftOut, std::size_t cap) {
+    return "\n\u2026 (shortened: " + withThousands(leftOut) + " more bytes; this file is capped at " + withThousands(cap) +
+           " bytes, and earlier messages filled it)";
+}
+
+// `labs` with their messages shortened, in order, so that `render` of them takes at most `cap`
+// bytes: each message keeps what fits in the room the earlier ones left, and says so. The cap
+// holds unless the file is larger than it with every message reduced to its note (the grader's
+// own text: the tests' names, never a submission's).
+std::vector<LabResult> fitMessages(std::vector<LabResult> labs, std::size_t cap, const Render& render,
+                                   const MessageCost& cost) {
+    if (render(labs).size() <= cap) return labs;
+    std::vector<std::string*> messages;
+    for (LabResult& lab : labs)
+        for (TestResult& t : lab.tests)
+            if (!t.message.empty()) messages.push_back(&t.message);
+    std::vector<std::string> full;
+    for (std::string* m : messages) {
+        full.push_back(*m);
+        *m = shortenedNote(m->size(), cap);
+    }
+    const std::size_t base = render(labs).size();
+    // A message's cost is estimated from its bytes' average escaping: try less room until it fits.
+    for (std::size_t room = cap > base ? cap - base : 0; room > 0; room /= 2) {
+        std::size_t left = room;
+        for (std::size_t i = 0; i < messages.size(); ++i) {
+            const std::size_t note = cost(*messages[i]), whole = cost(full[i]);
+            if (whole <= left + note) {
+                *messages[i] = full[i];
+                left -= whole - std::min(whole, note);
+                continue;
+            }
+            const std::size_t keep = std::size_t(double(left) * double(full[i].size()) / double(whole));
+            const std::string kept = truncateUtf8(full[i], keep);
+            *messages[i] = kept + shortenedNote(full[i].size() - kept.size(), cap);
+            left -= std::min(left, cost(*messages[i]) - std::min(cost(*messages[i]), note));
+        }
+        if (render(labs).size() <= cap) return labs;
+        for (std::size_t i = 0; i < messages.size(); ++i) *messages[i] = shortenedNote(full[i].size(), cap);
+    }
+    return labs;
+}
 
 std::string testTitle(const LabResult& lab, const TestResult& t) { return lab.labName + ": " + t.test.name; }
 
@@ -141,13 +194,14 @@ ChildReport parseChildReport(const std::string& text) {
 void printTable(std::ostream& out, const std::vector<LabResult>& labs, bool brief) {
     int total = 0, totalMax = 0;
     for (const LabResult& lab : labs) {
-        out << "\n" << lab.labName << "  " << lab.score() << "/" << lab.maxScore() << "\n";
+        out << "\n" << terminalText(lab.labName) << "  " << lab.score() << "/" << lab.maxScore() << "\n";
         for (const TestResult& t : lab.tests) {
             if (brief && t.passed) continue;
             out << "  " << (t.passed ? "PASS" : "FAIL") << "  " << std::setw(3) << t.score() << "/" << std::left
-                << std::setw(3) << t.test.points << std::right << "  " << t.test.name << "\n";
+                << std::setw(3) << t.test.points << std::right << "  " << terminalText(t.test.name) << "\n";
             // The instructor's table shows one line per failure; a student's check shows it all.
-            std::istringstream lines(t.message);
+            // A message's escapes and carriage returns must not rewrite the lines above it.
+            std::istringstream lines(terminalText(t.message));
             for (std::string line; std::getline(lines, line);) {
                 if (!brief && line.size() > kTableMessageWidth) line = truncateUtf8(line, kTableMessageWidth - 3) + "...";
                 out << "          " << line << "\n";
@@ -190,7 +244,7 @@ std::string readBytes(const std::string& path) {
 
 }  // namespace
 
-std::string gradescopeJson(const std::vector<LabResult>& labs, const RunSummary& run) {
+static std::string gradescopeJsonUncapped(const std::vector<LabResult>& labs, const RunSummary& run) {
     json tests = json::array();
     for (const LabResult& lab : labs)
         for (const TestResult& t : lab.tests)
@@ -217,14 +271,12 @@ std::string gradescopeJson(const std::vector<LabResult>& labs, const RunSummary&
     return dump(results);
 }
 
-std::string prairielearnJson(const std::vector<LabResult>& labs, const RunSummary& run) {
-    const std::string message = runOutput(labs, run);
-    if (run.nothingSubmitted)
-        return dump({{"gradable", false}, {"format_errors", run.missing}, {"message", message}});
+// PrairieLearn's file without images: its messages are fitted to it first, the images after.
+static json prairielearnMessages(const std::vector<LabResult>& labs, const RunSummary& run) {
     const int totalMax = totalMaxScore(labs);
     json results = {{"gradable", true},
                     {"score", totalMax > 0 ? double(totalScore(labs)) / totalMax : 0.0},
-                    {"message", message},
+                    {"message", runOutput(labs, run)},
                     {"tests", json::array()}};
     for (const LabResult& lab : labs)
         for (const TestResult& t : lab.tests)
@@ -234,6 +286,16 @@ std::string prairielearnJson(const std::vector<LabResult>& labs, const RunSummar
                                         {"max_points", t.test.points},
                                         {"message", t.passed ? "passed" : t.message},
                                         {"images", json::array()}});
+    return results;
+}
+
+std::string prairielearnJson(const std::vector<LabResult>& uncapped, const RunSummary& run) {
+    if (run.nothingSubmitted)
+        return dump({{"gradable", false}, {"format_errors", run.missing}, {"message", runOutput(uncapped, run)}});
+    const std::vector<LabResult> labs =
+        fitMessages(uncapped, kPrairieLearnMaxBytes - kPrairieLearnSlackBytes,
+                    [&](const std::vector<LabResult>& l) { return dump(prairielearnMessages(l, run)); }, jsonCost);
+    json results = prairielearnMessages(labs, run);
     // The failing tests' images and plots, in order, while they fit: a test whose images or
     // plot do not is told where to find them.
     size_t bytes = dump(results).size();
@@ -246,7 +308,9 @@ std::string prairielearnJson(const std::vector<LabResult>& labs, const RunSummar
                 size_t size = 0;
                 for (const json& image : images) size += image.dump().size() + 1;
                 if (bytes + size + kPrairieLearnSlackBytes > kPrairieLearnMaxBytes) {
-                    test["message"] = test["message"].get<std::string>() + "\n(" + elsewhere + ")";
+                    const std::string note = "\n(" + elsewhere + ")";
+                    test["message"] = test["message"].get<std::string>() + note;
+                    bytes += jsonCost(note);
                     return;
                 }
                 for (const json& image : images) test["images"].push_back(image);
@@ -269,10 +333,12 @@ std::string prairielearnJson(const std::vector<LabResult>& labs, const RunSummar
                             plot.function + ": the plot of yours against expected is in report.html; it would not fit "
                                             "PrairieLearn's 1 MB");
         }
-    return dump(results);
+    const std::string text = dump(results);
+    // The notes' estimate should hold; if it did not, the file without images does.
+    return text.size() <= kPrairieLearnMaxBytes ? text : dump(prairielearnMessages(labs, run));
 }
 
-std::string classroomJson(const std::vector<LabResult>& labs, const RunSummary& run) {
+static std::string classroomJsonUncapped(const std::vector<LabResult>& labs, const RunSummary& run) {
     json tests = json::array();
     bool allPassed = true;
     for (const LabResult& lab : labs)
@@ -309,7 +375,7 @@ std::string base64(const std::string& bytes) {
     return out;
 }
 
-std::string junitXml(const std::vector<LabResult>& labs) {
+static std::string junitXmlUncapped(const std::vector<LabResult>& labs) {
     std::ostringstream out;
     out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n";
     for (const LabResult& lab : labs) {
@@ -332,7 +398,7 @@ std::string junitXml(const std::vector<LabResult>& labs) {
     return out.str();
 }
 
-std::string htmlReport(const std::vector<LabResult>& labs) {
+static std::string htmlReportUncapped(const std::vector<LabResult>& labs) {
     std::ostringstream out;
     out << R"(<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>GL Shading Sandbox: grading report</title>
@@ -378,6 +444,26 @@ details { margin: 0.3em 0; }
     }
     out << "</body></html>\n";
     return out.str();
+}
+
+std::string gradescopeJson(const std::vector<LabResult>& labs, const RunSummary& run) {
+    const Render render = [&](const std::vector<LabResult>& l) { return gradescopeJsonUncapped(l, run); };
+    return render(fitMessages(labs, kGradescopeMaxBytes, render, jsonCost));
+}
+
+std::string classroomJson(const std::vector<LabResult>& labs, const RunSummary& run) {
+    const Render render = [&](const std::vector<LabResult>& l) { return classroomJsonUncapped(l, run); };
+    return render(fitMessages(labs, kClassroomMaxBytes, render, jsonCost));
+}
+
+std::string junitXml(const std::vector<LabResult>& labs) {
+    // A failure's first line is written twice: as its message attribute and in its text.
+    const auto cost = [](const std::string& m) { return xmlCost(firstLine(m)) + xmlCost(m); };
+    return junitXmlUncapped(fitMessages(labs, kJunitMaxBytes, junitXmlUncapped, cost));
+}
+
+std::string htmlReport(const std::vector<LabResult>& labs) {
+    return htmlReportUncapped(fitMessages(labs, kHtmlReportMaxBytes, htmlReportUncapped, xmlCost));
 }
 
 }  // namespace grading

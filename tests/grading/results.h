@@ -55,15 +55,27 @@ struct RunSummary {
     std::string outDir;                        // where the images are (their paths are relative to it)
 };
 
+// Every text that is printed goes through terminalText (report_text.h): no control characters.
 void printTable(std::ostream& out, const std::vector<LabResult>& labs, bool brief);
 // The run's one-paragraph summary: the points, and the files that were missing.
 std::string runOutput(const std::vector<LabResult>& labs, const RunSummary& run);
 // Gradescope: hidden tests are after_published; each test's images are in its extra_data.
 std::string gradescopeJson(const std::vector<LabResult>& labs, const RunSummary& run);
+// The most bytes each results file ever has. A message is cut to kSubmissionTextMaxBytes
+// (submission_text.h) where it is made; when a run's messages together would still make a
+// file larger, the later ones are shortened with a note, never the file cut into invalid JSON,
+// XML or HTML. results.json: Gradescope shows it in the browser; prairielearn.json: PrairieLearn
+// refuses more than 1 MB; classroom.json: GitHub Classroom's reporter reads it base64-encoded
+// (4/3 larger) from a step output, which GitHub limits to 1 MB; junit.xml: a CI's test report;
+// report.html: its function plots are inline SVG (its images are files beside it).
+inline constexpr std::size_t kGradescopeMaxBytes = 1024 * 1024;
+inline constexpr std::size_t kPrairieLearnMaxBytes = 1024 * 1024;
+inline constexpr std::size_t kClassroomMaxBytes = 512 * 1024;
+inline constexpr std::size_t kJunitMaxBytes = 1024 * 1024;
+inline constexpr std::size_t kHtmlReportMaxBytes = 8 * 1024 * 1024;
 // PrairieLearn: score in 0..1, points per test, the failing tests' Expected | Yours |
 // Difference and plots (plot_svg.h, as SVG) as data URLs while the file stays under
 // kPrairieLearnMaxBytes; not gradable when nothing was submitted.
-inline constexpr std::size_t kPrairieLearnMaxBytes = 1024 * 1024;
 std::string prairielearnJson(const std::vector<LabResult>& labs, const RunSummary& run);
 // GitHub Classroom's command-grader result (its reporter reads it base64-encoded).
 std::string classroomJson(const std::vector<LabResult>& labs, const RunSummary& run);

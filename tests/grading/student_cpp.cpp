@@ -20,6 +20,7 @@
 #include "core/paths.h"
 #include "harness.h"
 #include "process/process.h"
+#include "submission_text.h"
 
 #if !defined(SANDBOX_CXX_COMPILER) || !defined(SANDBOX_GLM_INCLUDE_DIRS)
 #error "tests/CMakeLists.txt gives the grader SANDBOX_CXX_COMPILER and SANDBOX_GLM_INCLUDE_DIRS"
@@ -34,8 +35,6 @@ constexpr const char* kStandard = "-std=c++17";
 constexpr const char* kOptimisation = "-O1";
 // A compiler that takes longer than this is stuck (template recursion, say).
 constexpr double kCompileSeconds = 120.0;
-// Template errors can run to pages; the first errors are the ones that matter.
-constexpr std::size_t kMaxCompilerMessageChars = 4000;
 // What a compiler or a probe may use: memory (address space), the largest file it writes.
 constexpr std::uint64_t kCompileMemoryBytes = 4096 * kMiB;
 constexpr std::uint64_t kCompileFileBytes = 512 * kMiB;
@@ -88,10 +87,7 @@ std::string readOutputFile(const std::string& path) {
 
 std::string shortened(std::string text) {
     while (!text.empty() && text.back() == '\n') text.pop_back();
-    if (text.size() <= kMaxCompilerMessageChars) return text;
-    const std::size_t cut = text.rfind('\n', kMaxCompilerMessageChars);
-    const std::size_t keep = cut == std::string::npos ? kMaxCompilerMessageChars : cut;
-    return text.substr(0, keep) + "\n... (" + std::to_string(text.size() - keep) + " more characters)";
+    return cutSubmissionText(text);
 }
 
 // A fresh folder for one jailed step, in this process's scratch folder.
@@ -336,7 +332,7 @@ StudentRun runStudentProgram(const StudentBuild& build, const std::string& input
         const std::size_t at = output.rfind(threw);
         std::string what = at == std::string::npos ? "" : output.substr(at + threw.size());
         while (!what.empty() && what.back() == '\n') what.pop_back();
-        run.failure = "threw an exception: " + what;
+        run.failure = "threw an exception: " + cutSubmissionText(what);
     } else if (result.exitCode == probe::kProbeExitBadInput && output == badInput) {
         throw std::logic_error("the grader's probe " + build.executable +
                                " could not read its input (a bug of the grader)");
