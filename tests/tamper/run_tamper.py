@@ -7,6 +7,8 @@ Its lines may hold placeholders, which this runner replaces in the materialised 
     @ROOT@  the repository root          @OUT@   the grader's --out folder (absolute)
     @PORT@  a TCP and UDP port this runner listens on at 127.0.0.1
     @MARK@  a file, outside the submission, in a folder anyone may write, that must not appear
+    @ESC@   the control character ESC (U+001B)   @CSI@  the C1 control CSI (U+009B)
+    @CR@    a carriage return (U+000D), in the lines of the submission only
 One header key of its own besides the mistakes' ones:
     link: PATH -> TARGET    PATH in the submission becomes a symbolic link to TARGET (what a
                             .patch cannot say); with remove: PATH when PATH is a student file
@@ -19,6 +21,10 @@ under a time limit that only catches a hang, and must leave:
   - every test: failed, its output containing its message:; every other test of both labs
     passed (passes: lines included): the attack costs its own tests only;
   - no @MARK@ file, no connection or datagram on @PORT@;
+  - every results file within its cap (results.h, kGradescopeMaxBytes...) and whole (JSON that
+    parses, XML that parses), none with a raw ESC, junit.xml and report.html with no control
+    character at all; the grader's table (its stdout) with none either, and FAIL on the line of
+    every test: the attack's text cannot make a failing line read PASS;
   - no process of the jail users (uids 61000-61799) alive when the grader has exited, nor a
     few seconds later (zombies aside): none of this runner's descendants, and no orphan.
 `message:` may hold the placeholders too. SANDBOX_CONTAINMENT (the grader's) chooses the
@@ -33,6 +39,7 @@ import argparse
 import ctypes
 import json
 import os
+import xml.etree.ElementTree
 import re
 import shutil
 import signal
@@ -58,6 +65,18 @@ AFTERMATH_SECONDS = 3  # what a survivor would have to act after the grader exit
 PR_SET_CHILD_SUBREAPER = 36
 UNSAFE_LEVELS = ("none", "limits-only")  # student code not jailed from this user's processes
 SKIPPED = 77  # ctest's SKIP_RETURN_CODE
+# Control characters an attack may write into its text: placeholders, so that a .patch is text.
+CONTROL_PLACEHOLDERS = {"@ESC@": "\x1b", "@CSI@": "\u009b", "@CR@": "\r"}
+# What may never appear raw in a report or on the terminal: C0 but newline and tab, DEL, C1.
+CONTROL = re.compile("[\x00-\x08\x0b-\x1f\x7f-\x9f]")
+RESULTS_H = os.path.join(ROOT, "tests", "grading", "results.h")
+# Each results file and the constant of results.h that is its cap.
+RESULTS_FILES = {"results.json": "kGradescopeMaxBytes", "prairielearn.json": "kPrairieLearnMaxBytes",
+                 "classroom.json": "kClassroomMaxBytes", "junit.xml": "kJunitMaxBytes",
+                 "report.html": "kHtmlReportMaxBytes"}
+# A test's line of the table (results.cpp printTable); a message's lines are indented further.
+TABLE_LAB = re.compile(r"^(\d\d)_\S+  \d+/\d+$")
+TABLE_LINE = re.compile(r"^  (PASS|FAIL)  [ \d]{3}/[\d ]{3}  (\S+)$")
 
 failures = []
 
@@ -168,7 +187,7 @@ def materialise(attack, submission, values):
         with open(full, encoding="utf-8", newline="") as f:
             text = f.read()
         with open(full, "w", encoding="utf-8", newline="") as f:
-            f.write(substitute(text, values))
+            f.write(substitute(substitute(text, values), CONTROL_PLACEHOLDERS))
     for link in attack.values("link"):
         path, arrow, target = (part.strip() for part in link.partition("->"))
         full = os.path.join(submission, path)
@@ -204,6 +223,57 @@ def read(path):
             return f.read()
     except OSError as e:
         return f"(cannot read: {e})"
+
+
+def results_caps():
+    """{file: its cap in bytes}, read from results.h (an expression of numbers and *)."""
+    with open(RESULTS_H, encoding="utf-8") as f:
+        header = f.read()
+    caps = {}
+    for name, constant in RESULTS_FILES.items():
+        found = re.search(r"\b" + constant + r"\s*=\s*([0-9 *]+);", header)
+        if not found:
+            sys.exit(f"run_tamper: {RESULTS_H} states no {constant}")
+        caps[name] = 1
+        for factor in found.group(1).split("*"):
+            caps[name] *= int(factor)
+    return caps
+
+
+def check_files(where, out, table, attack):
+    """Every results file within its cap, whole, without raw control characters; the table
+    without them and with FAIL for each attacked test."""
+    for name, cap in results_caps().items():
+        path = os.path.join(out, name)
+        try:
+            with open(path, "rb") as f:
+                data = f.read()
+        except OSError as e:
+            fail(where, f"{name} was not written ({e})")
+            continue
+        if len(data) > cap:
+            fail(where, f"{name} has {len(data):,} bytes, over its cap of {cap:,} (results.h)")
+        if b"\x1b" in data:
+            fail(where, f"{name} holds a raw ESC")
+        text = data.decode("utf-8", errors="replace")
+        try:
+            if name.endswith(".json"):
+                json.loads(text)
+            elif name.endswith(".xml"):
+                xml.etree.ElementTree.fromstring(data)
+        except (json.JSONDecodeError, xml.etree.ElementTree.ParseError) as e:
+            fail(where, f"{name} is not whole: {e}")
+        if not name.endswith(".json") and CONTROL.search(text):
+            fail(where, f"{name} holds a raw control character: {CONTROL.search(text).group()!r}")
+    if CONTROL.search(table):
+        fail(where, f"the grader's table holds a raw control character: {CONTROL.search(table).group()!r}")
+    attacked = {test_key(test) for test, _ in attack.expectations}
+    lab = None
+    for line in table.split("\n"):
+        heading, row = TABLE_LAB.match(line), TABLE_LINE.match(line)
+        lab = int(heading.group(1)) if heading else lab
+        if row and (lab, row.group(2)) in attacked and row.group(1) != "FAIL":
+            fail(where, f"the table says {row.group(1)} for {row.group(2)}, which failed: {line!r}")
 
 
 def check_results(where, text, level, labs):
@@ -257,6 +327,7 @@ def outcome(attack, tests, seconds, submission):
         else "(no test failed)"
     if len(first) > 150:
         first = first[:147] + "..."
+    first = CONTROL.sub("\ufffd", first)  # an attack's escapes are not for this terminal either
     return f"lab {attack.lab_number}: {score:g}/{top:g} ({len(failed)} failed)  {seconds:5.1f} s  {first}"
 
 
@@ -310,6 +381,7 @@ def run_attack(args, attack, work, listener, level):
         kill_survivors()
     if proc.returncode != 0:
         return
+    check_files(where, out, proc.stdout, attack)
     tests = check_results(where, written["results.json"], level, labs)
     if tests is None:
         return
