@@ -40,12 +40,18 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import class_report  # noqa: E402
 import class_roster  # noqa: E402
+import safe_text  # noqa: E402
 import submission_files  # noqa: E402
 
 # The columns of grades.csv: then one per lab (its folder name, points), then these.
 ID_COLUMNS = ("student_id", "name", "email")
 TOTAL_COLUMNS = ("total", "max_score", "status", "missing_files", "notes", "report")
 STATE_FILE = "grade-class.json"
+# DIR/.staging/<id>: a submission's files while they are copied, then moved to students/<id>.
+STAGING_FOLDER = ".staging"
+# What one submission graded at once may need: the grader, its GL worker (llvmpipe renders with
+# a thread per core) and the compiler of a student's C++ (g++ of a lab with GLM, about 1 GiB).
+JOB_MEMORY_BYTES = 2 * 1024 ** 3
 STATE_VERSION = 1  # of grade-class.json; another makes every student be regraded
 DEFAULT_TEST_TIMEOUT = 10.0
 # The whole submission's limit: start-up, then a few hung tests per lab (a hang costs the
@@ -90,6 +96,32 @@ def safe_name(text, taken):
         candidate, n = f"{name}-{n}", n + 1
     taken.add(candidate.lower())
     return candidate
+
+
+def available_memory():
+    """MemAvailable of /proc/meminfo in bytes, or None where it cannot be read."""
+    try:
+        with open("/proc/meminfo", encoding="ascii") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        pass
+    return None
+
+
+def capped_jobs(requested, cores=None, memory=None):
+    """-j N (None: as many as the machine takes), at most the cores this process may run on
+    and MemAvailable / JOB_MEMORY_BYTES (at least 1); says so on stderr when it lowers N."""
+    cores = cores if cores is not None else len(os.sched_getaffinity(0))
+    memory = memory if memory is not None else available_memory()
+    by_memory = max(1, memory // JOB_MEMORY_BYTES) if memory is not None else cores
+    limit = max(1, min(cores, by_memory))
+    if requested is not None and requested > limit:
+        gib = f"{memory / 1024 ** 3:.1f} GiB" if memory is not None else "unknown"
+        print(f"grade-class: -j {requested} lowered to {limit}: this machine has {cores} cores and {gib} of "
+              f"memory available, at {JOB_MEMORY_BYTES / 1024 ** 3:g} GiB a job", file=sys.stderr)
+    return limit if requested is None else min(requested, limit)
 
 
 def files_digest(folder):
@@ -183,6 +215,7 @@ class Progress:
             elapsed = time.monotonic() - self.start
             left = self.total - self.done
             estimate = statistics.median(self.durations) * left / self.jobs if self.durations else 0.0
+            label, outcome = safe_text.terminal_text(label), safe_text.terminal_text(outcome)  # its own \r only
             head = f"[{self.done}/{self.total}] elapsed {self.clock(elapsed)}, left ~{self.clock(estimate)}"
             if self.tty:
                 width = 30
@@ -216,12 +249,13 @@ class Grader:
     def grade(self, name, submission):
         """The state of DIR/students/<name> after grading `submission` (or finding it graded)."""
         out = os.path.join(self.args.out, "students", name)
-        staging = out + ".staging"
+        # Beside students/, not in it: no student's folder name can be another's staging.
+        staging = os.path.join(self.args.out, STAGING_FOLDER, name)
         start = time.monotonic()
         try:
             if os.path.exists(staging):
                 shutil.rmtree(staging)
-            os.makedirs(staging)
+            os.makedirs(staging)  # and STAGING_FOLDER, the first time
             found = submission_files.collect(self.args.root, set(self.labs), submission.source,
                                              os.path.join(staging, "submission"))
             os.makedirs(os.path.join(staging, "submission"), exist_ok=True)
@@ -327,22 +361,18 @@ def number(x):
     return int(x) if float(x).is_integer() else round(float(x), 2)
 
 
-def text(value):
-    """A cell a spreadsheet does not take for a formula: a student's name, a file name in a
-    note, may start with = + - @ (OWASP's CSV injection)."""
-    return "'" + value if isinstance(value, str) and value[:1] in ("=", "+", "-", "@", "\t", "\r") else value
-
-
 def write_grades(path, rows, lab_names, lab_max):
     with open(path, "w", encoding="utf-8", newline="") as f:
         w = csv.writer(f)
         w.writerow(list(ID_COLUMNS) + lab_names + list(TOTAL_COLUMNS))
         for r in rows:
-            w.writerow([text(r["id"]), text(r["name"]), text(r["email"])] +
+            # Every text cell: a student's id, name, a file name in a note, a grader's message.
+            cell = safe_text.csv_cell
+            w.writerow([cell(r["id"]), cell(r["name"]), cell(r["email"])] +
                        ["" if r["points"] is None else number(r["points"].get(lab, (0, 0))[0]) for lab in lab_names] +
                        ["" if r["points"] is None else number(r["total"]),
                         number(sum(lab_max.get(lab, 0) for lab in lab_names)) if lab_max else "",
-                        r["status"], r["missing_files"], text("; ".join(r["notes"])), r["report"]])
+                        cell(r["status"]), r["missing_files"], cell("; ".join(r["notes"])), cell(r["report"])])
 
 
 def parse_arguments(argv):
@@ -352,7 +382,8 @@ def parse_arguments(argv):
     p.add_argument("--roster", help="a CSV of the class (an id column: sid, student_id, id, github_username, "
                                     "roster_identifier or login; name, or first and last name; email)")
     p.add_argument("--labs", help="lab numbers, e.g. 1,2,3 (default: every graded lab)")
-    p.add_argument("-j", "--jobs", help="submissions graded at once (default: the number of cores)")
+    p.add_argument("-j", "--jobs", help="submissions graded at once (default and at most: the number of cores, "
+                                        "and the available memory / JOB_MEMORY_BYTES, 2 GiB)")
     p.add_argument("--test-timeout", default=str(DEFAULT_TEST_TIMEOUT),
                    help=f"seconds per graded test (default {DEFAULT_TEST_TIMEOUT:g}); a hang costs it")
     p.add_argument("--student-timeout", help="wall-clock seconds for one submission (default: "
@@ -375,7 +406,7 @@ def parse_arguments(argv):
             raise Usage(f"{option} {text}: expected a {'whole ' if kind is int else ''}number above 0")
         return value
 
-    a.jobs = positive("-j", a.jobs, int) if a.jobs is not None else (os.cpu_count() or 1)
+    a.jobs = capped_jobs(positive("-j", a.jobs, int) if a.jobs is not None else None)
     a.test_timeout = positive("--test-timeout", a.test_timeout, float)
     a.student_timeout = positive("--student-timeout", a.student_timeout, float) if a.student_timeout else \
         STUDENT_BASE_SECONDS + len(a.labs) * HANGS_PER_LAB * a.test_timeout
@@ -402,7 +433,7 @@ def grade_class(a):
     submissions, input_notes = class_roster.find_submissions(a.submissions, os.path.join(a.out, "input"))
     rows = class_roster.match(roster, submissions)
     for note in input_notes:
-        print(f"grade-class: {note}", file=sys.stderr)
+        print(f"grade-class: {safe_text.terminal_text(note)}", file=sys.stderr)
 
     # One folder per submission graded, named after its (first) student.
     taken, folder_of = set(), {}
@@ -436,6 +467,10 @@ def grade_class(a):
         print("\ngrade-class: interrupted; a new run goes on where this one stopped", file=sys.stderr)
         return 130
     pool.shutdown()
+    try:
+        os.rmdir(os.path.join(a.out, STAGING_FOLDER))  # empty unless a grading failed
+    except OSError:
+        pass
 
     # The rows, with each lab's points; a lab's maximum from any results.json.
     lab_max, table = {}, []
@@ -484,7 +519,7 @@ def grade_class(a):
     print(f"grade-class: {graded} graded ({skipped} unchanged since the last run, skipped), {len(failed)} grader "
           f"failures, {missing} with no submission; {time.monotonic() - start:.1f} s{median}", file=sys.stderr)
     for name in failed:
-        print(f"grade-class: {name}: {states[name]['status']}", file=sys.stderr)
+        print(safe_text.terminal_text(f"grade-class: {name}: {states[name]['status']}"), file=sys.stderr)
     print(f"wrote {os.path.join(a.out, 'grades.csv')}, {os.path.join(a.out, 'class.html')}, "
           f"{os.path.join(a.out, 'students')}/<id>/report.html")
     return 1 if failed else 0

@@ -20,6 +20,9 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from safe_text import terminal_text  # noqa: E402  (a check's messages hold the submission's text)
+
 POLL_S = 0.2             # a save is seen within this, plus the check's own time
 SETTLE_S = 0.1           # an editor's save can be several writes: wait for the last
 CHECK_TIMEOUT_S = 600    # a whole lab's public check; the grader limits each test itself
@@ -127,7 +130,7 @@ def describe(score, maximum, first):
     text = f"{score}/{maximum}"
     if first:
         text += f"  first failing: {first[0]}: {first[1]}"
-    return text
+    return terminal_text(text)
 
 
 def progress(checker):
@@ -143,7 +146,7 @@ def progress(checker):
     width = max(len(r[0]) for r in rows)
     print(f"{'lab':<{width}}  {'check':<11}  {'points':>7}  next step")
     for name, state, points, note in rows:
-        print(f"{name:<{width}}  {state:<11}  {points:>7}  {note}")
+        print(f"{name:<{width}}  {state:<11}  {points:>7}  {terminal_text(note)}")
     passed = sum(1 for r in rows if r[1] == "passed")
     print(f"\n{passed} of {len(rows)} labs pass their checks (./sandbox watch re-checks as you save)")
 

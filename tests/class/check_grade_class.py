@@ -20,7 +20,10 @@ manifest says each submission is and not against the grader's own totals:
     regraded (and its new grade is in grades.csv), the others skipped;
   - Gradescope's export (a zip): a group submission counts for both its students;
   - bad arguments (no SUBMISSIONS, a roster without an id column, --labs 99, -j 0) exit 2
-    with a message that names the argument.
+    with a message that names the argument;
+  - two students whose ids are "alice" and "alice.staging" (once the name of alice's staging
+    folder, which her grading deleted over the other's results): both get full marks and a
+    report, twice; the second run, with -j far above the machine's cores, says it lowered it.
 No timed assertion. Debian's python3 only.
 """
 import argparse
@@ -241,6 +244,32 @@ def check_bad_arguments(grader, work):
               f"{proc.stderr.strip()}")
 
 
+def check_staging_collision(grader, work):
+    klass, out = os.path.join(work, "collide"), os.path.join(work, "collide-graded")
+    ids = ["alice", "alice.staging"]
+    for sid in ids:
+        folder = os.path.join(klass, sid, "shaders", "01_diffuse")
+        os.makedirs(folder, exist_ok=True)
+        shutil.copyfile(os.path.join(ROOT, "shaders", "solutions", "01_diffuse", "diffuse.glsl"),
+                        os.path.join(folder, "diffuse.glsl"))
+    base = [GRADE_CLASS, "--root", ROOT, "--grader", grader, klass, "--out", out, "--labs", "1",
+            "--test-timeout", "3"]
+    for attempt, jobs in (("first", "2"), ("second", "100000")):
+        proc = run(base + ["-j", jobs], f"grade-class of {ids} ({attempt} run, -j {jobs})")
+        check(proc.returncode == 0, f"grade-class of {ids} ({attempt} run) exited {proc.returncode}")
+        _, rows = read_grades(out)
+        for sid in ids:
+            r = rows.get(sid, {})
+            ok = r.get("status") == "graded" and r.get("report") and \
+                os.path.isfile(os.path.join(out, r["report"])) and num(r["total"]) == num(r["max_score"]) > 0
+            check(ok, f"{sid} (correct, beside {[i for i in ids if i != sid][0]}), {attempt} run: {r}")
+        if attempt == "second":
+            check("2 graded (2 unchanged since the last run, skipped)" in proc.stderr,
+                  "the second run did not skip both students: one's grading reached the other's folder")
+            check(re.search(r"-j 100000 lowered to \d+: this machine has \d+ cores", proc.stderr),
+                  "-j 100000 was not lowered to the machine's cores, or not said on stderr")
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--grader", required=True)
@@ -252,6 +281,7 @@ def main():
     os.chmod(work, 0o755)
     try:
         check_bad_arguments(a.grader, work)
+        check_staging_collision(a.grader, work)
         check_class(a.grader, work)
         check_gradescope(a.grader, work)
     finally:
