@@ -19,6 +19,7 @@ templates of scripts/platforms/<platform>/ (each says what the platform does wit
 Exit 2 on bad usage (naming the argument), 1 when a step fails. Debian's python3 only.
 """
 import argparse
+import hashlib
 import json
 import os
 import re
@@ -221,6 +222,74 @@ def public_max_scores(build, labs):
     return scores
 
 
+# What a Classroom workflow verifies before it builds anything: every file of the handout but
+# these, by its SHA-256 (a student's own reference images took the starter from 0 to 20).
+# Not verified: the workflow's own folder, the student files, the notes a student may edit,
+# the lecture figures the labs write.
+UNVERIFIED = re.compile(r"(\.github/|slides-notes/|.*\.md$)")
+# Where a file the handout did not have is refused too: a graded test or a framework source
+# added there would be built into the grader.
+ADDED_REFUSED_UNDER = ("tests", "common", "cmake", "scripts", "shaders", "labs")
+VERIFY_STEP = """      - name: Verify the checks
+        shell: python3 {0}
+        run: |
+          # The course's files by SHA-256, written by ./sandbox autograder classroom: the tests,
+          # their reference images and the grader's sources are the course's, or nothing runs.
+          import hashlib, os, sys
+          EXPECTED = {
+@HASHES@
+          }
+          STUDENT_FILES = {@STUDENT_FILES@}
+          changed = []
+          for path, digest in sorted(EXPECTED.items()):
+              try:
+                  with open(path, "rb") as f:
+                      same = hashlib.sha256(f.read()).hexdigest() == digest
+              except OSError:
+                  same = False
+              if not same:
+                  changed.append(path)
+          for top in (@ADDED_REFUSED_UNDER@):
+              for folder, _, names in os.walk(top):
+                  for name in sorted(names):
+                      path = os.path.join(folder, name)
+                      if path not in EXPECTED and path not in STUDENT_FILES and not path.endswith(".md"):
+                          changed.append(path + " (added)")
+          if changed:
+              print("the checks were changed: " + ", ".join(changed))
+              print("Restore them from the assignment's template: a Classroom score needs the course's checks.")
+              sys.exit(1)
+          print(f"the checks are the course's ({len(EXPECTED)} files)")"""
+
+
+def student_files_of(handout):
+    """The handout's student files (scripts/handout.py lists them), root-relative."""
+    files = set()
+    for top in ("shaders", "labs"):
+        listing = os.path.join(handout, top, "student-files.txt")
+        if os.path.isfile(listing):
+            with open(listing, encoding="utf-8") as f:
+                files |= {f"{top}/{line.strip()}" for line in f if line.strip()}
+    return files
+
+
+def verify_step(handout):
+    """The workflow's first step after the checkout: the handout's files by SHA-256."""
+    student = student_files_of(handout)
+    hashes = []
+    for folder, dirs, names in os.walk(handout):
+        dirs.sort()
+        for name in sorted(names):
+            path = os.path.relpath(os.path.join(folder, name), handout).replace(os.sep, "/")
+            if path in student or UNVERIFIED.match(path) or os.path.islink(os.path.join(folder, name)):
+                continue
+            with open(os.path.join(folder, name), "rb") as f:
+                hashes.append(f"              {json.dumps(path)}: \"{hashlib.sha256(f.read()).hexdigest()}\",")
+    return (VERIFY_STEP.replace("@HASHES@", "\n".join(hashes))
+            .replace("@STUDENT_FILES@", ", ".join(json.dumps(f) for f in sorted(student)))
+            .replace("@ADDED_REFUSED_UNDER@", ", ".join(json.dumps(t) for t in ADDED_REFUSED_UNDER) + ","))
+
+
 def write_classroom(root, build, known, labs, out):
     done = subprocess.run([sys.executable, os.path.join(root, "scripts", "handout.py"), "--root", root,
                            "--build", build, out], capture_output=True, text=True, check=False)
@@ -235,6 +304,7 @@ def write_classroom(root, build, known, labs, out):
                      f"        run: ./sandbox classroom-result {lab} --max-score {scores[lab]}")
         env.append(f"          {step.upper()}_RESULTS: \"${{{{ steps.{step}.outputs.result }}}}\"")
     workflow = fill(template(root, "classroom", "classroom.yml"), {
+        "VERIFY_STEP": verify_step(out),
         "LAB_STEPS": "\n".join(steps),
         "REPORTER_ENV": "\n".join(env),
         "RUNNERS": ",".join(f"lab{lab:02d}" for lab in labs),

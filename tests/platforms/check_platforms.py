@@ -458,6 +458,51 @@ def reporter_points(results):
     return total, top
 
 
+def check_verify_step(workflow, handout):
+    """The workflow's step that verifies the checks: it passes on the handout as made, and
+    refuses, naming the file, a reference image a student replaced or a test they added."""
+    steps = workflow.get("jobs", {}).get("run-autograding-tests", {}).get("steps", [])
+    names = [s.get("name") for s in steps]
+    if not check("Verify the checks" in names, "classroom.yml: no step verifies the checks"):
+        return
+    verify = steps[names.index("Verify the checks")]
+    check(names.index("Verify the checks") == 1 and verify.get("shell") == "python3 {0}",
+          "classroom.yml: the checks are not verified first after the checkout (in python3)")
+
+    def verdict():
+        done = subprocess.run([sys.executable, "-c", verify["run"]], capture_output=True, text=True, cwd=handout,
+                              timeout=SETUP_TIMEOUT_S)
+        return done.returncode, done.stdout + done.stderr
+
+    code, said = verdict()
+    check(code == 0, f"classroom: the checks of the handout as made are refused: {said.strip()}")
+    folder = os.path.join(handout, "tests", "graded", "reference-images", "01_diffuse")
+    image = os.path.join(folder, sorted(os.listdir(folder))[0])
+    relative = os.path.relpath(image, handout)
+    with open(image, "rb") as f:
+        original = f.read()
+    added = os.path.join(handout, "tests", "graded", "public", "extra_test.cpp")
+    try:
+        with open(image, "wb") as f:  # the student's own render: any other PNG bytes
+            f.write(original[:-1] + bytes([original[-1] ^ 1]))
+        code, said = verdict()
+        check(code != 0 and f"the checks were changed: {relative}" in said,
+              f"classroom: a replaced {relative} was not refused by name (exit {code}): {said.strip()}")
+        with open(image, "wb") as f:
+            f.write(original)
+        with open(added, "w", encoding="utf-8") as f:
+            f.write("// a test the student added\n")
+        code, said = verdict()
+        check(code != 0 and os.path.relpath(added, handout) + " (added)" in said,
+              f"classroom: an added test file was not refused (exit {code}): {said.strip()}")
+    finally:
+        with open(image, "wb") as f:
+            f.write(original)
+        if os.path.exists(added):
+            os.remove(added)
+    check(verdict()[0] == 0, "classroom: the restored handout is still refused")
+
+
 def check_classroom(root, build, labs, work, declared):
     handout = os.path.join(work, "classroom")
     if not make_package(root, build, labs, "classroom", handout):
@@ -466,7 +511,9 @@ def check_classroom(root, build, labs, work, declared):
     check(not os.path.exists(os.path.join(handout, ".github", "README.md")), "the handout's README would be .github's")
     check(os.path.isfile(os.path.join(handout, ".github", "CLASSROOM.md")), "no .github/CLASSROOM.md")
     with open(os.path.join(handout, ".github", "workflows", "classroom.yml"), encoding="utf-8") as f:
-        runs, job_env = check_workflow(yaml.safe_load(f), labs)
+        workflow = yaml.safe_load(f)
+    runs, job_env = check_workflow(workflow, labs)
+    check_verify_step(workflow, handout)
     public_max = {lab: sum(p for (l, _), (p, public) in declared.items() if l == lab and public) for lab in labs}
     env = dict(os.environ, **{k: str(v) for k, v in job_env.items()})
     tokens = set()
