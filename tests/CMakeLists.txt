@@ -246,3 +246,16 @@ add_test(NAME tamper.dropped-user
          COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/tamper/run_tamper.py" --grader $<TARGET_FILE:grader>)
 set_tests_properties(tamper tamper.dropped-user PROPERTIES TIMEOUT 1800 SKIP_RETURN_CODE 77)
 set_tests_properties(tamper.dropped-user PROPERTIES ENVIRONMENT "SANDBOX_CONTAINMENT=dropped-user")
+# Without Landlock (a kernel before 5.13, a container that denies it) the jail shares the
+# machine's writable folders: what it leaves there must be removed after each run.
+add_test(NAME tamper.no-landlock
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/tamper/run_tamper.py" --grader $<TARGET_FILE:grader>
+                 --only 04_shading_frequency/shared_folders)
+set_tests_properties(tamper.no-landlock PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
+                     ENVIRONMENT "SANDBOX_CONTAINMENT=dropped-user;SANDBOX_LANDLOCK=off")
+
+# A grade never depends on the machine's load or on another grader: two graders at once (one
+# with a /run of its own) beside CPU hogs, both full marks (tests/grading/check_load.py).
+add_test(NAME grading.loaded
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/grading/check_load.py" --grader $<TARGET_FILE:grader>)
+set_tests_properties(grading.loaded PROPERTIES TIMEOUT 1800 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

@@ -398,10 +398,12 @@ Jailed jail(const std::vector<std::string>& argv, const Jail& j, sandbox::Proces
 unsigned jailUid(Role role) { return uidFor(containment(), role); }
 
 void endJailedProcesses() {
+    // Only a jail without namespaces or Landlock could write the shared folders.
+    const bool sweep = containment() == Containment::DroppedUser && landlockAbi() == 0;
     for (Role role : {Role::GlWorker, Role::StudentCpp})
         if (const unsigned uid = jailUid(role)) {
             killUser(uid);
-            removeFilesOf(uid);
+            if (sweep) removeFilesOf(uid);
         }
 }
 

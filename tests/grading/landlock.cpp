@@ -7,12 +7,16 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
+#include <string>
 
 namespace fs = std::filesystem;
 
 namespace grading {
 namespace {
+
+constexpr const char* kLandlockVariable = "SANDBOX_LANDLOCK";
 
 // The kernel's ABI (include/uapi/linux/landlock.h), written out: the build machine's headers
 // may be older than the kernel that runs the grader.
@@ -76,6 +80,7 @@ bool addPath(int ruleset, const char* path, std::uint64_t rights, std::uint64_t 
 
 int landlockAbi() {
     static const int abi = [] {
+        if (const char* use = std::getenv(kLandlockVariable); use && std::string(use) == "off") return 0;
         const long v = syscall(kCreateRuleset, nullptr, 0, kCreateRulesetVersion);
         return v > 0 ? int(v) : 0;
     }();

@@ -11,7 +11,8 @@
 namespace grading {
 
 // The kernel's Landlock ABI version, 0 where there is none (an old kernel, or a seccomp
-// profile of the container that denies it).
+// profile of the container that denies it) or where SANDBOX_LANDLOCK=off asks (a test of the
+// fallback on a machine that has it).
 int landlockAbi();
 
 // What restrictSelf() enforces, prepared before fork.
