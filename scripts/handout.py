@@ -28,7 +28,7 @@ EXCLUDED = [
     (r"tests/mistakes/", "typical mistakes: patches against the reference solutions"),
     (r"tests/tamper/", "attacks on the grader, which name the solutions' paths"),
     (r"tests/(unit|gl|cli|data|support|handout|class|resetup|window|student|platforms)/", "the framework's own tests"),
-    (r"tests/grading/(check_grader|check_mistakes|check_submission_files|mistakes)\.py$", "the instructor's checks of the grader"),
+    (r"tests/grading/(check_grader|check_mistakes|check_submission_files|check_load|mistakes)\.py$", "the instructor's checks of the grader"),
     (r"tests/grading/[^/]+\.schema\.json$", "the instructor's checks of the grader"),
     (r"bench/", "the framework's benchmark"),
     (r"scripts/(grade_class|class_roster|class_report|submission_files)\.py$", "grading a whole class: the instructor's"),

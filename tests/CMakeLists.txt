@@ -78,7 +78,7 @@ endif()
 # What the grader and its GL worker share: the harness, both ends of the worker, containment.
 pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)
 add_library(grading_engine STATIC grading/harness.cpp grading/gl_worker.cpp grading/containment.cpp
-            grading/syscall_filter.cpp grading/landlock.cpp)
+            grading/syscall_filter.cpp grading/landlock.cpp grading/jail_cgroup.cpp)
 target_include_directories(grading_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/grading" "${CMAKE_SOURCE_DIR}/labs")
 target_link_libraries(grading_engine PUBLIC grading_results sandbox_common GTest::gtest PkgConfig::SECCOMP)
 sandbox_fast_test_build(grading_engine)

@@ -225,8 +225,10 @@ bool passFilter(const std::vector<sock_filter>& program, const char*& why) {
 }
 
 Jailed jailAt(Containment level, const std::vector<std::string>& argv, const Jail& j, sandbox::ProcessOptions options) {
-    Jailed result{argv, std::move(options)};
+    Jailed result{argv, std::move(options), j.limits, nullptr};
     if (level == Containment::None) return result;
+    result.cgroup = JailCgroup::make(j.limits.jailMemoryBytes);
+    const std::string joinCgroup = result.cgroup ? result.cgroup->joinFile() : "";
     const unsigned uid = uidFor(level, j.role);
     for (const std::string& dir : j.writable) {
         if (uid && chown(dir.c_str(), uid, uid) != 0)
@@ -259,11 +261,17 @@ Jailed jailAt(Containment level, const std::vector<std::string>& argv, const Jai
     const bool landlock = !namespaces && landlockAbi() > 0;
     const LandlockRules rules = landlockRules(j.readOnly, j.writable);
     o.newSession = true;
-    o.inChild = [limits, processes, uid, program, workDir, namespaces, landlock, rules](const char*& why) {
+    o.inChild = [limits, processes, uid, program, workDir, namespaces, landlock, rules, joinCgroup](const char*& why) {
         const auto failed = [&why](const char* step) {
             why = step;
             return false;
         };
+        if (!joinCgroup.empty()) {  // "0": this process, and every process it starts
+            const int fd = open(joinCgroup.c_str(), O_WRONLY | O_CLOEXEC);
+            const bool joined = fd >= 0 && write(fd, "0", 1) == 1;
+            if (fd >= 0) close(fd);
+            if (!joined) return failed("cannot join the jail's cgroup");
+        }
         if (!workDir.empty() && chdir(workDir.c_str()) != 0) return failed("chdir");
         const rlim_t cpu = rlim_t(limits.cpuSeconds + 1.0);
         const std::pair<int, rlim_t> caps[] = {{RLIMIT_CPU, cpu},
@@ -292,9 +300,11 @@ Jailed jailAt(Containment level, const std::vector<std::string>& argv, const Jai
     // With namespaces the kernel ends the jail's PID namespace with bubblewrap; without, every
     // process of the jail's user is hunted down.
     const bool sweep = uid && !namespaces;
-    o.killTree = [uid, sweep](pid_t pid) {
+    const std::shared_ptr<JailCgroup> group = result.cgroup;
+    o.killTree = [uid, sweep, group](pid_t pid) {
         kill(-pid, SIGKILL);
         kill(pid, SIGKILL);
+        if (group) group->killAll();  // exactly the jail's processes
         if (sweep) killUser(uid);
     };
     return result;
@@ -366,7 +376,10 @@ std::string describeContainment(Containment level) {
                                "(no io_uring, no network sockets, no namespaces, no ptrace, no inotify), every "
                                "descriptor of the grader's closed";
     // What no level here bounds: said where the instructor reads the grade.
-    const std::string unbounded = "; not bounded: the memory of all its processes together (no cgroup)";
+    const std::string unbounded =
+        JailCgroup::available() ? ", the memory of all of a jail's processes together bounded (" +
+                                      std::to_string(Limits{}.jailMemoryBytes / kMiB) + " MiB, a cgroup)"
+                                : "; not bounded: the memory of all its processes together (no cgroup can be made here)";
     switch (level) {
         case Containment::Namespaces:
             return "namespaces: student code ran in bubblewrap" + asUser +
@@ -416,8 +429,12 @@ bool overCpuLimit(const sandbox::ProcessResult& r, const Limits& limits) {
 }
 }  // namespace
 
-std::string describeJailedEnd(const sandbox::ProcessResult& r, const Limits& limits, double wallSeconds) {
+std::string describeJailedEnd(const sandbox::ProcessResult& r, const Jailed& jailed, double wallSeconds) {
+    const Limits& limits = jailed.limits;
     if (r.timedOut || r.exited) return r.describe(wallSeconds);
+    if (jailed.cgroup && jailed.cgroup->overLimit())
+        return "used more than the " + std::to_string(jailed.cgroup->limitBytes() / kMiB) +
+               " MiB of memory all its processes may hold together and was stopped";
     if (overCpuLimit(r, limits)) {
         std::ostringstream s;
         s << "used its " << limits.cpuSeconds << " s of CPU time and was stopped";
@@ -427,8 +444,9 @@ std::string describeJailedEnd(const sandbox::ProcessResult& r, const Limits& lim
     return r.describe(wallSeconds);
 }
 
-bool killedFromOutside(const sandbox::ProcessResult& r, const Limits& limits) {
-    return !r.exited && !r.timedOut && r.signal == SIGKILL && !overCpuLimit(r, limits);
+bool killedFromOutside(const sandbox::ProcessResult& r, const Jailed& jailed) {
+    return !r.exited && !r.timedOut && r.signal == SIGKILL && !overCpuLimit(r, jailed.limits) &&
+           !(jailed.cgroup && jailed.cgroup->overLimit());
 }
 
 void protectSecrets(const std::vector<std::string>& paths) {

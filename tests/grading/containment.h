@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "jail_cgroup.h"
 #include "process/process.h"
 
 namespace grading {
@@ -54,6 +55,7 @@ struct Limits {
     std::uint64_t processes = 64;             // processes and threads of the jail's user
     std::uint64_t fileBytes = 64 * kMiB;      // the largest file it may write
     std::uint64_t openFiles = 256;
+    std::uint64_t jailMemoryBytes = 4096 * kMiB;  // all its processes together (a cgroup, jail_cgroup.h)
 };
 
 struct Jail {
@@ -68,6 +70,8 @@ struct Jail {
 struct Jailed {
     std::vector<std::string> argv;
     sandbox::ProcessOptions options;
+    Limits limits;
+    std::shared_ptr<JailCgroup> cgroup;  // null where none can be made; shared with options' killTree
 };
 // What runs `argv` in `jail` through sandbox::runProcess or sandbox::ChildProcess: the
 // argument list (bubblewrap's before the program's, when namespaces) and `options` completed
@@ -77,10 +81,10 @@ Jailed jail(const std::vector<std::string>& argv, const Jail& jail, sandbox::Pro
 // How a jailed program ended, for "your function ..." or "the compiler ...": a limit by its
 // name ("used its 2.4 s of CPU time", "timed out after 30 s"), never "crashed (signal 9)" when
 // a limit or something outside the program killed it.
-std::string describeJailedEnd(const sandbox::ProcessResult& result, const Limits& limits, double wallSeconds);
+std::string describeJailedEnd(const sandbox::ProcessResult& result, const Jailed& jailed, double wallSeconds);
 // A SIGKILL that neither its CPU limit nor our time-out explains: the machine (out of memory)
 // or another program stopped it, not its own fault; running it again is fair.
-bool killedFromOutside(const sandbox::ProcessResult& result, const Limits& limits);
+bool killedFromOutside(const sandbox::ProcessResult& result, const Jailed& jailed);
 
 // The uid a role runs as in this process (0 when there is no user of its own). The users are
 // leased per grading run: the grader's parent leases them and its children inherit the lease

@@ -297,9 +297,11 @@ public:
         const bool evaluate = m.at("kind") == "evaluate";
         const std::vector<std::string> calls = evaluate ? calledNames(m.at("body")) : std::vector<std::string>{};
         for (const std::string& name : calls)
-            if (const auto it = timedOutFunctions_.find(name); it != timedOutFunctions_.end())
+            if (const auto it = timedOutFunctions_.find(name); it != timedOutFunctions_.end()) {
+                currentTestHitWallClock() = true;
                 throw StudentCodeFailed("your " + name + " timed out earlier (in " + it->second +
                                         "), so this test did not run it again");
+            }
         std::vector<std::string> skip;
         for (const auto& [file, timeout] : timedOut_)
             if (!evaluate || timeout.inView) skip.push_back(file);
@@ -376,9 +378,8 @@ public:
         for (const char* name : kPassedEnvironment)
             if (const char* value = std::getenv(name)) j.env[name] = value;
         j.env["SANDBOX_ROOT"] = root;
-        limits_ = j.limits;
-        const Jailed jailed = jail({exe, tree}, j);
-        child_ = std::make_unique<sandbox::ChildProcess>(jailed.argv, jailed.options);
+        jailed_ = jail({exe, tree}, j);
+        child_ = std::make_unique<sandbox::ChildProcess>(jailed_.argv, jailed_.options);
         reader_ = {};
         ready_ = false;
     }
@@ -408,7 +409,7 @@ private:
         child_.reset();
         ready_ = false;
         std::string err = r.err.size() > kShownStderrChars ? r.err.substr(r.err.size() - kShownStderrChars) : r.err;
-        throw StudentCodeFailed("the GL worker running your shaders ended (" + describeJailedEnd(r, limits_, 0) + ")" +
+        throw StudentCodeFailed("the GL worker running your shaders ended (" + describeJailedEnd(r, jailed_, 0) + ")" +
                                 (err.empty() ? "" : ":\n" + err));
     }
     // The hang is in the lab's own student files among them (earlier labs' are the reference).
@@ -430,6 +431,7 @@ private:
         const bool inView = functions.empty();
         for (const std::string& f : culprits) timedOut_.emplace(f, TimeOut{currentTestName(), inView});
         for (const std::string& name : functions) timedOutFunctions_.emplace(name, currentTestName());
+        currentTestHitWallClock() = true;
         throw StudentCodeFailed("your shader timed out after " + str(float(seconds)) + " s in " + listed(culprits) +
                                 " (a loop that never ends?); this lab's later tests that use it fail at once");
     }
@@ -439,6 +441,7 @@ private:
         if (kind == "skipped") {
             const std::string& file = reply.at("file");
             const auto it = timedOut_.find(file);
+            currentTestHitWallClock() = true;
             throw StudentCodeFailed("your " + listed({file}) + " timed out earlier (in " +
                                     (it == timedOut_.end() ? std::string("another test") : it->second.test) +
                                     "), so this test did not run it again");
@@ -452,7 +455,7 @@ private:
     }
 
     std::unique_ptr<sandbox::ChildProcess> child_;
-    Limits limits_;
+    Jailed jailed_;  // how the worker was started: its limits and cgroup
     bool prepared_ = false;  // the worker's folder is ready
     bool ready_ = false;     // the worker said so
     MessageReader reader_;

@@ -119,6 +119,7 @@ public:
     void OnTestStart(const ::testing::TestInfo& info) override {
         currentImages().clear();
         currentPlots().clear();
+        currentTestHitWallClock() = false;
         messages_.clear();
         write(startLine(infoOf(info)));
         // The default action of SIGALRM ends the process: a hang becomes "timed out".
@@ -135,6 +136,7 @@ public:
         r.message = cutSubmissionText(messages_);  // each part holds a submission's text, maybe several
         for (const auto& i : currentImages()) r.images.push_back({i.label, i.expected, i.yours, i.diff, i.differing});
         r.plots = currentPlots();
+        r.hitWallClock = !r.passed && currentTestHitWallClock();
         write(endLine(r));
     }
 
@@ -208,13 +210,14 @@ bool endedByWallClockOrOutside(const sandbox::ProcessResult& p) {
     return p.timedOut || (!p.exited && (p.signal == SIGALRM || p.signal == SIGKILL));
 }
 
-// " (the machine's load: 6.1 on 2 cores)", for a time-out's message.
+// "the machine's load: 6.1 on 2 cores", for a time-out's message.
 std::string machineLoad() {
     double load[1] = {0};
-    if (getloadavg(load, 1) != 1) return "";
     std::ostringstream s;
-    s << std::fixed << std::setprecision(1) << " (the machine's load: " << load[0] << " on "
-      << sysconf(_SC_NPROCESSORS_ONLN) << " cores)";
+    s << std::fixed << std::setprecision(1) << "the machine's load: ";
+    if (getloadavg(load, 1) == 1) s << load[0];
+    else s << "unknown";
+    s << " on " << sysconf(_SC_NPROCESSORS_ONLN) << " cores";
     return s.str();
 }
 
@@ -288,17 +291,19 @@ LabResult gradeLab(int lab, const Arguments& a, const std::string& self, bool no
     while (!remaining.empty()) {
         const ChildRun run = runChildOn(lab, remaining, a, self);
         const sandbox::ProcessResult& p = run.process;
-        for (const TestResult& r : run.report.finished) done[r.test.fullName()] = r;
+        for (const TestResult& r : run.report.finished) {
+            done[r.test.fullName()] = r;
+            if (r.hitWallClock)
+                for (const auto& t : remaining)
+                    if (t.fullName() == r.test.fullName()) again.push_back(t);
+        }
         // The test that started and never ended is the one that crashed or hung.
         const std::string culprit = unfinished(run.report, done);
         if (!culprit.empty()) {
-            if (endedByWallClockOrOutside(p)) {
+            done[culprit].message = "your code " + describeEnd(p, a.testSeconds) + " during this test";
+            if (endedByWallClockOrOutside(p))
                 for (const auto& t : remaining)
                     if (t.fullName() == culprit) again.push_back(t);
-                done[culprit] = TestResult{};  // for now: not run with the others again
-            } else {
-                done[culprit].message = "your code " + describeEnd(p, a.testSeconds) + " during this test";
-            }
         } else if (run.report.finished.empty()) {
             // Nothing ran at all: the child could not start (no GL context, say).
             const std::string why = "the grader could not run this lab's tests (" + describeEnd(p, a.testSeconds) +
@@ -313,13 +318,20 @@ LabResult gradeLab(int lab, const Arguments& a, const std::string& self, bool no
     }
     // A busy machine (other graders, a class graded in parallel) must not cost points: a test
     // the wall clock or a kill from outside ended costs them only if it ends so again alone.
+    // Once one does, the student's code truly hangs: the rest keep their first result, so a
+    // hang costs its lab the time limit about twice, not once a test.
     for (const GradedTestInfo& t : again) {
         const ChildRun run = runChildOn(lab, {t}, a, self);
-        done.erase(t.fullName());
-        for (const TestResult& r : run.report.finished) done[r.test.fullName()] = r;
-        if (done.count(t.fullName())) continue;
-        done[t.fullName()].message = "your code " + describeEnd(run.process, a.testSeconds) +
-                                     " during this test, also when run again alone" + machineLoad();
+        const auto alone = std::find_if(run.report.finished.begin(), run.report.finished.end(),
+                                        [&](const TestResult& r) { return r.test.fullName() == t.fullName(); });
+        if (alone != run.report.finished.end() && !alone->hitWallClock) {
+            done[t.fullName()] = *alone;
+            continue;
+        }
+        TestResult& r = done[t.fullName()];
+        if (alone != run.report.finished.end()) r = *alone;
+        r.message += "\n(the same when run again alone; " + machineLoad() + ")";
+        break;
     }
     for (const GradedTestInfo& t : testsToRun(lab, a)) {
         TestResult r = done.count(t.fullName()) ? done[t.fullName()] : TestResult{t, false, "not run", {}};

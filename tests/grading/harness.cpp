@@ -443,6 +443,11 @@ std::vector<ImageArtefact>& currentImages() {
     return images;
 }
 
+bool& currentTestHitWallClock() {
+    static bool hit = false;
+    return hit;
+}
+
 std::vector<FunctionPlot>& currentPlots() {
     static std::vector<FunctionPlot> plots;
     return plots;

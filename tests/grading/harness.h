@@ -135,6 +135,11 @@ struct ImageArtefact {
 };
 std::vector<ImageArtefact>& currentImages();
 
+// Whether student code run for the current test was stopped by the wall clock (a time-out, or
+// "timed out earlier"): on a busy machine that is not the student's fault alone, so the
+// grader's parent runs such a test once more alone before it costs points.
+bool& currentTestHitWallClock();
+
 // The function plots the current test has recorded (function_check.h's matchesOracle), for
 // the listener; recording a function's plot again replaces the earlier one (a test may check
 // once, then again with the likely mistake named).

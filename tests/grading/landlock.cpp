@@ -4,6 +4,7 @@
 #include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/syscall.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdint>
@@ -76,13 +77,28 @@ bool addPath(int ruleset, const char* path, std::uint64_t rights, std::uint64_t 
     return ok;
 }
 
+bool restrictSelf(int abi, const LandlockRules& rules, const char*& why);
+
+// A container's seccomp profile may let the version query through and deny the rest: a child
+// process tries the whole of it before any jail counts on it.
+bool restrictsHere(int abi) {
+    const LandlockRules rules{{"/usr"}, {}};
+    const pid_t child = fork();
+    if (child == 0) {
+        const char* why = nullptr;
+        _exit(restrictSelf(abi, rules, why) ? 0 : 1);
+    }
+    int status = 0;
+    return child > 0 && waitpid(child, &status, 0) == child && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
 }  // namespace
 
 int landlockAbi() {
     static const int abi = [] {
         if (const char* use = std::getenv(kLandlockVariable); use && std::string(use) == "off") return 0;
         const long v = syscall(kCreateRuleset, nullptr, 0, kCreateRulesetVersion);
-        return v > 0 ? int(v) : 0;
+        return v > 0 && restrictsHere(int(v)) ? int(v) : 0;
     }();
     return abi;
 }
@@ -102,7 +118,12 @@ LandlockRules landlockRules(const std::vector<std::string>& readOnly, const std:
 
 bool landlockRestrictSelf(const LandlockRules& rules, const char*& why) {
     const int abi = landlockAbi();
-    if (abi == 0) return true;
+    return abi == 0 || restrictSelf(abi, rules, why);
+}
+
+namespace {
+
+bool restrictSelf(int abi, const LandlockRules& rules, const char*& why) {
     const RulesetAttr attr{handledFs(abi), abi >= kAbiNet ? kNetBindTcp | kNetConnectTcp : 0,
                            abi >= kAbiScope ? kScopeAbstractUnix | kScopeSignal : 0};
     // The attribute's size tells the kernel which of its fields this ABI knows.
@@ -118,5 +139,7 @@ bool landlockRestrictSelf(const LandlockRules& rules, const char*& why) {
     if (!ok) why = "landlock";
     return ok;
 }
+
+}  // namespace
 
 }  // namespace grading

@@ -148,6 +148,11 @@ int LabResult::maxScore() const {
     return s;
 }
 
+// A test's end in the child's report: passed, failed, or failed with a wall-clock time-out.
+constexpr const char* kPassed = "passed";
+constexpr const char* kFailed = "failed";
+constexpr const char* kTimedOut = "timed-out";
+
 std::string startLine(const GradedTestInfo& test) { return "start" + std::string(1, kField) + test.fullName() + "\n"; }
 
 std::string endLine(const TestResult& r) {
@@ -161,7 +166,8 @@ std::string endLine(const TestResult& r) {
     }
     std::string line = "end";
     for (const std::string& f :
-         {r.test.fullName(), std::string(r.passed ? "passed" : "failed"), r.message, images, encodePlots(r.plots)})
+         {r.test.fullName(), std::string(r.passed ? kPassed : r.hitWallClock ? kTimedOut : kFailed), r.message, images,
+          encodePlots(r.plots)})
         line += kField + escapeLine(f);
     return line + "\n";
 }
@@ -177,7 +183,8 @@ ChildReport parseChildReport(const std::string& text) {
         const std::string full = unescapeLine(f[1]);
         r.test.suite = full.substr(0, full.find('.'));
         r.test.name = full.substr(full.find('.') + 1);
-        r.passed = f[2] == "passed";
+        r.passed = f[2] == kPassed;
+        r.hitWallClock = f[2] == kTimedOut;
         r.message = unescapeLine(f[3]);
         const std::string images = unescapeLine(f[4]);
         if (!images.empty())

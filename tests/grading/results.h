@@ -24,6 +24,7 @@ struct TestResult {
     std::string message;  // feedback; empty when passed
     std::vector<ImageTriple> images;
     std::vector<FunctionPlot> plots;  // a function test's yours against expected (function_plot.h)
+    bool hitWallClock = false;        // failed with student code stopped by the wall clock (harness.h)
     int score() const { return passed ? test.points : 0; }
 };
 

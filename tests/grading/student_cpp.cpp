@@ -269,7 +269,7 @@ const StudentBuild& compileStudentProgram(const StudentProgram& program) {
     const Jail compileJail = studentJail(dir, kCompileSeconds, kCompileMemoryBytes, kCompileFileBytes);
     const Jailed jailed = jail(args, compileJail, options);
     sandbox::ProcessResult result = sandbox::runProcess(jailed.argv, jailed.options);
-    if (killedFromOutside(result, compileJail.limits)) result = sandbox::runProcess(jailed.argv, jailed.options);
+    if (killedFromOutside(result, jailed)) result = sandbox::runProcess(jailed.argv, jailed.options);
     if (result.exited && result.exitCode == 0) {
         build.built = true;
         build.executable = executable;
@@ -284,7 +284,7 @@ const StudentBuild& compileStudentProgram(const StudentProgram& program) {
                                               {dir + "/probe/", fs::path(program.probe).parent_path().string() + "/"}});
     build.messages = "your " + file.shownAs + " does not compile";
     if (!result.exited)
-        build.messages += " (the compiler " + describeJailedEnd(result, compileJail.limits, options.timeoutSeconds) + ")";
+        build.messages += " (the compiler " + describeJailedEnd(result, jailed, options.timeoutSeconds) + ")";
     build.messages += ":\n" + shortened(messages);
     return build;
 }
@@ -302,6 +302,7 @@ StudentRun runStudentProgram(const StudentBuild& build, const std::string& input
     }
     if (auto it = timedOutPrograms().find(build.executable); it != timedOutPrograms().end()) {
         run.failure = "timed out earlier (in " + it->second + "), so this test did not run it again";
+        currentTestHitWallClock() = true;
         return run;
     }
     const std::string dir = freshFolder("run");
@@ -319,7 +320,7 @@ StudentRun runStudentProgram(const StudentBuild& build, const std::string& input
     // A SIGKILL from outside it (the machine, not the student) is not the probe's either.
     for (int retry = 0; retry < kJailRetries && ((result.exited && result.exitCode == 1 &&
                                                   readOutputFile(outputPath).empty()) ||
-                                                 killedFromOutside(result, j.limits));
+                                                 killedFromOutside(result, jailed));
          ++retry)
         result = sandbox::runProcess(jailed.argv, jailed.options);
     std::string output = readOutputFile(outputPath);
@@ -333,9 +334,10 @@ StudentRun runStudentProgram(const StudentBuild& build, const std::string& input
                        output.compare(output.size() - endLine.size(), endLine.size(), endLine) == 0;
     if (result.timedOut) {
         timedOutPrograms().emplace(build.executable, currentTestName());
+        currentTestHitWallClock() = true;
         run.failure = result.describe(options.timeoutSeconds);
     } else if (!result.exited) {
-        run.failure = describeJailedEnd(result, j.limits, options.timeoutSeconds);
+        run.failure = describeJailedEnd(result, jailed, options.timeoutSeconds);
     } else if (result.exitCode == probe::kProbeExitThrew) {
         const std::size_t at = output.rfind(threw);
         std::string what = at == std::string::npos ? "" : output.substr(at + threw.size());
