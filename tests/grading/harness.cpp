@@ -15,6 +15,7 @@
 #include <iomanip>
 #include <map>
 #include <memory>
+#include <random>
 #include <set>
 #include <sstream>
 
@@ -25,6 +26,8 @@
 #include "framebuffer/framebuffer.h"
 #include "gl/gl.h"
 #include "gl_worker.h"
+#include "scene/sphere_scene.h"
+#include "scene/uniform_names.h"
 #include "shader/program.h"
 #include "shader/source.h"
 #include "texture/texture.h"
@@ -35,7 +38,7 @@ namespace fs = std::filesystem;
 namespace grading {
 namespace {
 
-constexpr int kCasesPerRow = 64;
+constexpr int kCasesPerRow = 64;  // of the input textures (the cases' own pixels are scattered, below)
 constexpr int kInputs = 4;
 constexpr int kMessageDigits = 6;
 
@@ -56,6 +59,70 @@ constexpr double kMinRunSeconds = 0.1;
 constexpr double kLimitResolutionSeconds = 0.1;
 // Jail users may pass through a scratch folder to the folders of their own in it, not list it.
 constexpr mode_t kScratchMode = 0711;
+
+// ---- a function test that looks like a lab's render
+// A shader must not be able to tell the test from a view (and be right only here): the cases
+// are drawn as a view draws, through a perspective camera, over a target of a view's size,
+// each case's fragment at a pixel and a depth of its own, chosen afresh on every run, with
+// the lab's uniforms set as a view sets them.
+constexpr int kTargetSide = 512;        // a lab window's side, in pixels
+constexpr float kMinViewDepth = 1.0f;   // world units in front of the camera, as the labs' scenes lie
+constexpr float kMaxViewDepth = 40.0f;
+constexpr float kMaxDepthSlope = 0.02f;  // relative depth change across a case's triangle, as a tilted surface
+// A case's triangle in pixels around its pixel's centre: it covers that centre and no other.
+constexpr float kTriangleCorners[3][2] = {{-0.4f, -0.4f}, {0.6f, -0.4f}, {-0.4f, 0.6f}};
+
+// Where each case's fragment is drawn: its pixel, and a clip-space position per corner of its
+// triangle (view-space depth in w).
+struct CaseTriangles {
+    std::vector<glm::ivec2> pixels;
+    std::vector<glm::vec4> corners;
+};
+CaseTriangles caseTriangles(std::size_t cases, int side) {
+    std::random_device entropy;
+    std::mt19937 random(entropy());
+    // Distinct pixels: x -> (a x + b) mod side^2 is a bijection for odd a (side^2 a power of two).
+    const std::uint32_t pixels = std::uint32_t(side) * std::uint32_t(side);
+    const std::uint32_t a = (random() | 1u) & (pixels - 1), b = random() & (pixels - 1);
+    std::uniform_real_distribution<float> logDepth(std::log(kMinViewDepth), std::log(kMaxViewDepth));
+    std::uniform_real_distribution<float> slope(-kMaxDepthSlope, kMaxDepthSlope);
+    const glm::mat4 projection = sandbox::scene::kLens.matrix(1.0f);  // the labs' lens, a square view
+    CaseTriangles t;
+    t.corners.reserve(cases * 3);
+    for (std::uint32_t i = 0; i < std::uint32_t(cases); ++i) {
+        const std::uint32_t pixel = (a * i + b) & (pixels - 1);
+        t.pixels.push_back({int(pixel % std::uint32_t(side)), int(pixel / std::uint32_t(side))});
+        const float cx = float(t.pixels.back().x) + 0.5f, cy = float(t.pixels.back().y) + 0.5f;
+        const float depth = std::exp(logDepth(random)), dx = slope(random), dy = slope(random);
+        for (const auto& corner : kTriangleCorners) {
+            const float d = depth * (1.0f + dx * corner[0] + dy * corner[1]);
+            // The view-space point at depth d that projects onto the corner (x, y in NDC).
+            const glm::vec2 ndc{2.0f * (cx + corner[0]) / float(side) - 1.0f, 2.0f * (cy + corner[1]) / float(side) - 1.0f};
+            const glm::vec4 clip = projection * glm::vec4(0.0f, 0.0f, -d, 1.0f);
+            t.corners.push_back({ndc.x * clip.w, ndc.y * clip.w, clip.z, clip.w});
+        }
+    }
+    return t;
+}
+
+// The value a view of the default scene gives the lit shaders' uniforms (scene/sphere_scene.h,
+// world space; scene/uniform_names.h), so that no light, material or camera left at 0 tells a
+// test from a view. Other uniforms (a framework file's switches, its matrices) keep GL's 0, as
+// the tests that include those files expect.
+void setLikeAView(GLuint program) {
+    namespace scene = sandbox::scene;
+    namespace u = scene::uniform;
+    const std::map<std::string, glm::vec3> vectors = {
+        {u::kLightPosition, scene::kDefaultLightPosition}, {u::kMaterialKa, scene::kDefaultKa},
+        {u::kMaterialKd, scene::kDefaultKd},               {u::kMaterialKs, scene::kDefaultKs},
+        {u::kAmbientIntensity, scene::kDefaultAmbientIntensity}, {u::kEye, scene::sphereCamera().eye()}};
+    const std::map<std::string, float> scalars = {{u::kLightIntensity, scene::kDefaultLightIntensity},
+                                                  {u::kMaterialP, scene::kDefaultP}};
+    for (const auto& [name, v] : vectors)
+        if (const GLint at = glGetUniformLocation(program, name.c_str()); at >= 0) glUniform3f(at, v.x, v.y, v.z);
+    for (const auto& [name, x] : scalars)
+        if (const GLint at = glGetUniformLocation(program, name.c_str()); at >= 0) glUniform1f(at, x);
+}
 
 // A float texture of one input per case, row by row.
 GLuint uploadInputs(const std::vector<GpuCase>& cases, int which, int width, int height) {
@@ -131,7 +198,7 @@ const char* glslSamplerType(TextureShape shape) {
 }
 
 // The harness shader's own names, which a test texture's would clash with or be hidden by.
-const std::string kHarnessNames[] = {"uIn0", "uIn1", "uIn2", "uIn3", "in0", "in1", "in2", "in3", "p", "result", "main"};
+const std::string kHarnessNames[] = {"uIn0", "uIn1", "uIn2", "uIn3", "in0", "in1", "in2", "in3", "p", "result", "main", "gradingCase"};
 
 // What the harness can bind: a few non-empty images, each named by a GLSL identifier of its own.
 void checkTextures(const std::vector<GpuTexture>& textures) {
@@ -309,16 +376,17 @@ std::vector<glm::vec4> evaluateGlslHere(const std::vector<std::string>& includes
     for (const std::string& inc : includes) frag << "#include \"" << inc << "\"\n";
     frag << "uniform sampler2D uIn0, uIn1, uIn2, uIn3;\n";
     for (const GpuTexture& t : textures) frag << "uniform " << glslSamplerType(t.shape) << " " << t.sampler << ";\n";
-    frag << "out vec4 result;\nvoid main() {\n"
-            "    ivec2 p = ivec2(gl_FragCoord.xy);\n"
+    // The case comes from the vertex shader (its triangle), its inputs from the input textures.
+    frag << "flat in int gradingCase;\nout vec4 result;\nvoid main() {\n"
+            "    ivec2 p = ivec2(gradingCase % " << kCasesPerRow << ", gradingCase / " << kCasesPerRow << ");\n"
             "    vec4 in0 = texelFetch(uIn0, p, 0), in1 = texelFetch(uIn1, p, 0);\n"
             "    vec4 in2 = texelFetch(uIn2, p, 0), in3 = texelFetch(uIn3, p, 0);\n"
          << "    " << body << "\n}\n";
-    // A triangle that covers the whole target, from gl_VertexID alone.
+    // Each case's triangle, three corners in clip space (caseTriangles).
     const std::string vert =
-        "#version 330 core\nvoid main() {\n"
-        "    vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);\n"
-        "    gl_Position = vec4(2.0 * p - 1.0, 0.0, 1.0);\n}\n";
+        "#version 330 core\nlayout(location = 0) in vec4 aClip;\nflat out int gradingCase;\nvoid main() {\n"
+        "    gradingCase = gl_VertexID / 3;\n"
+        "    gl_Position = aClip;\n}\n";
     static int harnessCount = 0;
     const std::string base = scratchFolder() + "/harness" + std::to_string(harnessCount++);
     writeText(base + ".vert", vert);
@@ -327,7 +395,9 @@ std::vector<glm::vec4> evaluateGlslHere(const std::vector<std::string>& includes
 
     GLuint inputs[kInputs];
     for (int i = 0; i < kInputs; ++i) inputs[i] = uploadInputs(cases, i, width, height);
-    sandbox::Framebuffer target(width, height, sandbox::ColorFormat::RGBA32F, sandbox::DepthAttachment::None);
+    int side = kTargetSide;
+    while (std::size_t(side) * std::size_t(side) < cases.size()) side *= 2;
+    sandbox::Framebuffer target(side, side, sandbox::ColorFormat::RGBA32F, sandbox::DepthAttachment::None);
     target.bind();
     program.use();
     for (int i = 0; i < kInputs; ++i) {
@@ -343,20 +413,33 @@ std::vector<glm::vec4> evaluateGlslHere(const std::vector<std::string>& includes
         glBindSampler(GLuint(unit), 0);  // the texture's own filter and wrap, not a lab's sampler object
         program.setTexture(textures[i].sampler, unit);
     }
-    GLuint vao = 0;
+    setLikeAView(program.id());
+    const CaseTriangles triangles = caseTriangles(cases.size(), side);
+    const std::vector<glm::vec4>& corners = triangles.corners;
+    GLuint vao = 0, buffer = 0;
     glGenVertexArrays(1, &vao);
     glBindVertexArray(vao);
+    glGenBuffers(1, &buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(corners.size() * sizeof(glm::vec4)), corners.data(), GL_STREAM_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisable(GL_CULL_FACE);
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDrawArrays(GL_TRIANGLES, 0, GLsizei(corners.size()));
     const sandbox::ImageF image = target.readColorFloat();
+    glDeleteBuffers(1, &buffer);
     glDeleteVertexArrays(1, &vao);
     glDeleteTextures(kInputs, inputs);
     testTextures.clear();
     glActiveTexture(GL_TEXTURE0);
 
+    // Each case's result at its pixel, the centre its triangle covers.
     std::vector<glm::vec4> results(cases.size());
-    for (size_t i = 0; i < cases.size(); ++i) results[i] = image.at(int(i % width), int(i / width));
+    for (size_t i = 0; i < cases.size(); ++i) results[i] = image.at(triangles.pixels[i].x, triangles.pixels[i].y);
     return results;
 }
 
