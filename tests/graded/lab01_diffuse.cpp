@@ -11,6 +11,7 @@
 #include "graded_support.h"
 #include "harness.h"
 #include "public/lab01_inputs.h"
+#include "public/views_agree.h"
 #include "registry.h"
 
 // Each file has a namespace of its own: the grader compiles its files in batches (a unity
@@ -78,6 +79,7 @@ std::string toLightHint(const std::vector<GpuCase>& cases, const std::vector<vec
 }
 
 GRADED_TEST(Lab01, ToLightIsUnitAndTowardsTheLight, 10) {
+    expectViewsAgree(lab01Views());  // the same functions in the views (view_probes.h)
     const auto cases = pointAndLightCases();
     const auto got = runStudent(kIncludes, kToLightBody, cases);
     const auto l = [](const GpuCase& c) { return oracle::toLight(vec3(c.in[0]), vec3(c.in[1])); };
@@ -94,6 +96,7 @@ GRADED_TEST(Lab01, ToLightIsUnitAndTowardsTheLight, 10) {
 constexpr float kDistanceMatch = 1e-3f;  // relative: "yours is r" when within this of sqrt(r^2)
 
 GRADED_TEST(Lab01, SquaredDistance, 8) {
+    expectViewsAgree(lab01Views());  // the same functions in the views (view_probes.h)
     const auto cases = pointAndLightCases();
     const auto got = runStudent(kIncludes, kSquaredDistanceBody, cases);
     auto oracleOf = [](const GpuCase& c) {
@@ -116,6 +119,7 @@ GRADED_TEST(Lab01, SquaredDistance, 8) {
 constexpr float kMinR2 = 1e-2f, kMaxR2 = 1e4f;
 
 GRADED_TEST(Lab01, LambertMatchesFormula, 15) {
+    expectViewsAgree(lab01Views());  // the same functions in the views (view_probes.h)
     Inputs in;
     std::vector<GpuCase> cases;
     for (int i = 0; i < kFunctionCases; ++i) {

@@ -20,6 +20,7 @@
 #include "harness.h"
 #include "likely_mistake.h"
 #include "public/lab02_inputs.h"
+#include "public/views_agree.h"
 #include "registry.h"
 
 // Each file has a namespace of its own: the grader compiles its files in batches (a unity
@@ -156,6 +157,7 @@ GRADED_DIAGNOSIS(Lab02, NoHighlightBelowHorizon, SpecularSeen, seen) {
 // ---- Blinn-Phong 高光着色: Ls = ks (I/r^2) max(0, n . h)^p ----
 
 GRADED_TEST(Lab02, SpecularMatchesFormula, 20) {
+    expectViewsAgree(lab02Views());  // the same functions in the views (view_probes.h)
     SpecularRandom random(kSeed + 1);
     enum Kind { General, Highlight, ViewAtLight, GrazingLight, GrazingView, KindCount };
     std::vector<SpecularInput> inputs;
@@ -185,6 +187,7 @@ GRADED_TEST(Lab02, SpecularMatchesFormula, 20) {
 }
 
 GRADED_TEST(Lab02, HalfVectorNotReflection, 8) {
+    expectViewsAgree(lab02Views());  // the same functions in the views (view_probes.h)
     // Where Blinn-Phong's n . h and Phong's R . v differ a lot: h tilted from n, v and l mirrored
     // about h (so R . v is far below n . h: the angle between R and v is about twice that
     // between n and h).

@@ -20,6 +20,7 @@
 #include "diagnosis.h"
 #include "likely_mistake.h"
 #include "public/lab03_inputs.h"
+#include "public/views_agree.h"
 #include "registry.h"
 
 // Each file has a namespace of its own: the grader compiles its files in batches (a unity
@@ -92,6 +93,7 @@ constexpr MostOf kMostOf = MostOf::WrongResults;
 // ---- 环境光着色 Ambient shading: La = ka Ia ----
 
 GRADED_TEST(Lab03, AmbientIsKaIa, 15) {
+    expectViewsAgree(lab03Views());  // the same functions in the views (view_probes.h)
     AmbientRandom random(kSeed);
     std::vector<GpuCase> cases;
     const glm::vec3 kEdges[] = {glm::vec3(0.0f), glm::vec3(1.0f), glm::vec3(0.0f, 0.5f, 1.0f),
@@ -156,6 +158,7 @@ GRADED_DIAGNOSIS(Lab03, AmbientIndependentOfLight, lab03::BlinnPhongSeen, seen) 
 // ---- Blinn-Phong 反射模型: L = La + Ld + Ls ----
 
 GRADED_TEST(Lab03, BlinnPhongMatchesFormula, 25) {
+    expectViewsAgree(lab03Views());  // the same functions in the views (view_probes.h)
     AmbientRandom random(kSeed + 2);
     constexpr int kPaletteSize = 32;
     Palette palette;

@@ -17,6 +17,7 @@
 #include "graded_support.h"
 #include "harness.h"
 #include "public/lab01_inputs.h"
+#include "public/views_agree.h"
 #include "registry.h"
 #include "render_pixels.h"
 #include "scene/camera_uniforms.h"
@@ -49,6 +50,7 @@ constexpr int kPropertyCases = 256;
 constexpr float kMinArriving = 0.1f, kMaxArriving = 10.0f;  // I / r^2, so that any light shows
 
 GRADED_TEST(Lab01, NoLightFromBehind, 10) {
+    expectViewsAgree(lab01Views());  // the same functions in the views (view_probes.h)
     // Each surface twice: lit from the front (n·l = c > 0), and from behind (n·l = -c).
     Inputs in;
     std::vector<GpuCase> cases;
@@ -105,6 +107,7 @@ constexpr float kExponentTolerance = 0.01f;      // measured exponent vs 2
 constexpr float kNamedExponentTolerance = 0.1f;  // "no falloff" (0) or "1/r" (1)
 
 GRADED_TEST(Lab01, FalloffInverseSquare, 10) {
+    expectViewsAgree(lab01Views());  // the same functions in the views (view_probes.h)
     Inputs in;
     std::vector<GpuCase> cases;
     struct Pair {
@@ -154,6 +157,7 @@ constexpr int kCosineNormals = 8;
 constexpr float kCosineTolerance = 1e-3f;  // relative
 
 GRADED_TEST(Lab01, CosineLaw, 10) {
+    expectViewsAgree(lab01Views());  // the same functions in the views (view_probes.h)
     // A surface of normal n, the light turned by each angle from n, everything else fixed.
     Inputs in;
     std::vector<GpuCase> cases;
@@ -194,6 +198,7 @@ const vec3 kChannelKds[] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0.8f, 0.45f, 0.25f
 constexpr float kKdLightScales[] = {1.0f, 0.5f};  // I / r^2, with n = l
 
 GRADED_TEST(Lab01, KdPerChannel, 8) {
+    expectViewsAgree(lab01Views());  // the same functions in the views (view_probes.h)
     std::vector<GpuCase> cases;
     const vec3 n{0.0f, 1.0f, 0.0f};  // n = l exactly: n·l = 1
     for (float scale : kKdLightScales)
@@ -232,29 +237,8 @@ struct PanelCamera {
     sandbox::OrbitCamera camera;
     scene::Panel panel;
 };
-// The pixel that shows world point p in the panel, as GL rasterises it.
-glm::ivec2 pixelOf(const vec3& p, const PanelCamera& view) {
-    const vec4 clip = scene::fittedProjection(scene::kLens, view.panel.aspect()) * view.camera.view() * vec4(p, 1.0f);
-    const vec3 ndc = vec3(clip) / clip.w;
-    return {int(std::floor(view.panel.x + 0.5f * (ndc.x + 1.0f) * view.panel.width)),
-            int(std::floor(view.panel.y + 0.5f * (ndc.y + 1.0f) * view.panel.height))};
-}
-// How far (8-bit levels, the worst channel) colour c lies outside the range of the colours of
-// the 3x3 pixels around `centre`: 0 when a point a fraction of a pixel away could show it,
-// however steep the shading is there.
-int outsideNeighbourhood(const sandbox::Image& image, const glm::ivec3& c, glm::ivec2 centre) {
-    glm::ivec3 lo(255), hi(0);
-    for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-            const glm::ivec3 q = rgb(image, centre.x + dx, centre.y + dy);
-            lo = glm::min(lo, q);
-            hi = glm::max(hi, q);
-        }
-    int outside = 0;
-    for (int i = 0; i < 3; ++i)
-        outside = std::max({outside, lo[i] - c[i], c[i] - hi[i]});
-    return outside;
-}
+// The pixel that shows world point p in the panel, as GL rasterises it (view_probes.h).
+glm::ivec2 pixelOf(const vec3& p, const PanelCamera& view) { return probePixel(p, view.camera, view.panel); }
 
 GRADED_TEST(Lab01, DiffuseIndependentOfView, 9) {
     const sandbox::Image image = renderView(kLab, "two_views", Shaders::Student, kTwoViewsSettings);
@@ -276,7 +260,7 @@ GRADED_TEST(Lab01, DiffuseIndependentOfView, 9) {
         const glm::ivec3 ca = rgb(image, a.x, a.y), cb = rgb(image, b.x, b.y);
         ++compared;
         if (std::max({ca.r, ca.g, ca.b, cb.r, cb.g, cb.b}) > kBlackLevel) ++lit;
-        const int d = std::max(outsideNeighbourhood(image, ca, b), outsideNeighbourhood(image, cb, a));
+        const int d = std::max(outsideProbeNeighbourhood(image, ca, b), outsideProbeNeighbourhood(image, cb, a));
         if (d <= kSameColourTolerance) continue;
         if (different++ == 0)
             example = "the point " + str(p) + " is " + str(ca) + " from the left camera and " + str(cb) +

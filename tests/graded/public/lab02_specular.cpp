@@ -23,6 +23,7 @@
 #include "likely_mistake.h"
 #include "public/lab02_inputs.h"
 #include "public/lab02_views.h"
+#include "public/views_agree.h"
 #include "registry.h"
 #include "render_pixels.h"
 #include "scene/sphere_scene.h"
@@ -122,6 +123,7 @@ SpecularInput inHighlight(SpecularRandom& random, float maxExponent) {
 // ---- 半程向量 The half vector ----
 
 GRADED_TEST(Lab02, HalfVectorIsBisector, 10) {
+    expectViewsAgree(lab02Views());  // the same functions in the views (view_probes.h)
     constexpr int kSameDirection = 64;  // cases with v = l
     constexpr float kUnitTolerance = 1e-4f;
     constexpr double kLeastSine = 1e-3;  // |v × l|: v and l far enough from parallel to span a plane
@@ -202,6 +204,7 @@ GRADED_TEST(Lab02, HalfVectorIsBisector, 10) {
 // ---- Blinn-Phong 高光着色: no n·l factor ----
 
 GRADED_TEST(Lab02, NoNDotLFactor, 8) {
+    expectViewsAgree(lab02Views());  // the same functions in the views (view_probes.h)
     // Pairs with the same n, h, ks, I, r² and p: the light and the eye along h (n·l = n·h), then
     // the light at a grazing angle (n·l small, some cases just below the surface) and v its
     // mirror image about h. n·h is the same, so Ls must be too, whatever n·l.
@@ -244,6 +247,7 @@ GRADED_TEST(Lab02, NoNDotLFactor, 8) {
 // ---- 余弦指数 The cosine exponent p ----
 
 GRADED_TEST(Lab02, HighlightNarrowsWithP, 8) {
+    expectViewsAgree(lab02Views());  // the same functions in the views (view_probes.h)
     // n = +z; h swept from n down to the horizon, v and l mirrored about it: n . h = cos(angle).
     constexpr float kStepDegrees = 0.1f, kSweepDegrees = 90.0f;
     constexpr float kSpreadDegrees = 30.0f;                // between h and v (and l)
@@ -308,6 +312,7 @@ GRADED_TEST(Lab02, HighlightNarrowsWithP, 8) {
 }
 
 GRADED_TEST(Lab02, KsScalesHighlight, 6) {
+    expectViewsAgree(lab02Views());  // the same functions in the views (view_probes.h)
     constexpr int kPairs = 608;
     SpecularRandom random(kSeed + 4);
     std::vector<Scaling> scalings;
@@ -330,6 +335,7 @@ GRADED_TEST(Lab02, KsScalesHighlight, 6) {
 // ---- 光线衰减 Light falloff ----
 
 GRADED_TEST(Lab02, SpecularFalloff, 6) {
+    expectViewsAgree(lab02Views());  // the same functions in the views (view_probes.h)
     constexpr int kPairs = 608;
     constexpr float kMaxFarther = 100.0f;  // r² times up to this
     constexpr float kMinBrighter = 0.2f, kMaxBrighter = 5.0f;  // I times this
@@ -360,6 +366,7 @@ GRADED_TEST(Lab02, SpecularFalloff, 6) {
 // ---- nothing below the horizon ----
 
 GRADED_TEST(Lab02, NoHighlightBelowHorizon, 8) {
+    expectViewsAgree(lab02Views());  // the same functions in the views (view_probes.h)
     // h below the surface (n . h < 0), just below to far below, with integer and non-integer p;
     // and a few inputs in the highlight, which must be lit.
     constexpr int kBelow = 512, kLit = 64;
@@ -443,6 +450,7 @@ Brightest brightestPixels(const Image& image) {
 }  // namespace
 
 GRADED_TEST(Lab02, HighlightWhereNDotHIsLargest, 6) {
+    expectViewsAgree(lab02Views());  // the same functions in the views (view_probes.h)
     // The shaded view with kd = 0 shows Ls alone: its brightest pixels must be where the
     // reference render's are, where n . h is largest on the sphere (观察角度与镜面反射角度接近 ⇔
     // 半程向量与法向量接近).

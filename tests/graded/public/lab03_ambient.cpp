@@ -20,6 +20,7 @@
 #include "likely_mistake.h"
 #include "public/lab03_inputs.h"
 #include "public/lab03_views.h"
+#include "public/views_agree.h"
 #include "registry.h"
 #include "render_pixels.h"
 #include "scene/sphere_scene.h"
@@ -98,6 +99,7 @@ std::string whyNotAmbient(const glm::ivec3& c, const glm::ivec3& want, const glm
 // ---- 环境光着色 Ambient shading: La = ka Ia, whatever the light ----
 
 GRADED_TEST(Lab03, AmbientIndependentOfLight, 15) {
+    expectViewsAgree(lab03Views());  // the same functions in the views (view_probes.h)
     // Inputs where Ld = Ls = 0, so that L = La: half with the light and the half vector
     // behind the surface (n . l < 0, n . h < 0), half with kd = ks = 0 under any light.
     constexpr float kViewBehind = 0.9f;  // facing away: |n . v| < kViewBehind |n . l|, so n . h < 0
