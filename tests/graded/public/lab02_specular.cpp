@@ -198,6 +198,33 @@ GRADED_TEST(Lab02, HalfVectorIsBisector, 10) {
                           << inputs(c) << " yours is h = " << str(h) << ", " << str(float(outOfPlane(c, h)))
                           << " out of that plane (along v × l) (" << notInPlane.count << ofAll
                           << " are off the bisector of v and l): h = (v + l)/‖v + l‖.";
+        return;
+    }
+    // The file's rule: where v + l vanishes (v = -l exactly, or nearly) return v, never NaN. Each
+    // v with l = -v exactly, and l turned from -v by a tiny angle (‖v + l‖ about that angle).
+    constexpr int kOppositeCases = 64;
+    constexpr float kNearlyOpposite[] = {1e-7f, 1e-5f, 1e-3f};  // radians from -v
+    std::vector<GpuCase> opposite;
+    for (int i = 0; i < kOppositeCases; ++i) {
+        const glm::vec3 w = random.unit();
+        opposite.push_back({{glm::vec4(w, 0.0f), glm::vec4(-w, 0.0f)}});
+        for (float angle : kNearlyOpposite)
+            opposite.push_back({{glm::vec4(w, 0.0f), glm::vec4(random.around(-w, angle), 0.0f)}});
+    }
+    const auto gotOpposite = runStudent(kIncludes, "result = vec4(halfVector(in0.xyz, in1.xyz), 0.0);", opposite);
+    for (size_t i = 0; i < opposite.size(); ++i) {
+        const GpuCase& c = opposite[i];
+        const glm::vec3 h{gotOpposite[i]}, bisector = v(c) + l(c);
+        // v itself; or, nearly opposite, a unit vector (the bisector, whose direction float
+        // rounding of v + l leaves uncertain, where the file's test finds it long enough).
+        const bool isV = finite(gotOpposite[i]) && glm::length(h - v(c)) <= kUnitTolerance;
+        const bool isUnit = finite(gotOpposite[i]) && std::abs(glm::length(h) - 1.0f) <= kUnitTolerance;
+        if (isV || (isUnit && v(c) != -l(c))) continue;
+        ADD_FAILURE() << "半程向量 h where v + l vanishes: for " << inputs(c) << " (‖v + l‖ = " << str(glm::length(bisector))
+                      << ") yours is h = " << str(h)
+                      << ". The light exactly (or nearly) opposite the viewer has no bisector; as your file says, "
+                         "return v there (when ‖v + l‖ is nearly 0), never NaN, Inf or a vector that is not unit.";
+        return;
     }
 }
 
