@@ -22,7 +22,9 @@ std::vector<glm::vec3> computeVertexNormals(const std::vector<glm::vec3>& positi
     //       positions[indices[3t+2]]), counter-clockwise seen from outside:
     //         - its unit face normal N_i = (b - a) x (c - a) / ||(b - a) x (c - a)||
     //           (glm::cross, glm::length); a degenerate (zero-area) face has a zero cross
-    //           product and no normal: skip it (dividing by 0 gives NaN);
+    //           product and no normal: skip it (dividing by 0 gives NaN); "zero" is the
+    //           sine rule of vertex_normals.h (below 1e-6), the same at every size;
+    //         - skip a triangle with an index outside positions (vertex_normals.h);
     //         - add N_i to the sums of ALL THREE of its vertices.
     //       Then for every vertex: N_v = sum / ||sum||, or (0, 0, 0) when the sum is zero
     //       (no face uses the vertex, or its face normals cancel out). Never NaN.

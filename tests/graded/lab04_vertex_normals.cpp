@@ -45,6 +45,9 @@ constexpr std::uint32_t kSeed = 20200311;
 // so that whatever epsilon a student's "is it degenerate?" uses, the answer is the same.
 constexpr double kMinFaceCross = 1e-2;
 constexpr double kMinFaceSine = 1e-2;
+// vertex_normals.h's rule: a face is degenerate when the sine of the angle between its edges
+// b − a and c − a is below this (zero area within float rounding), at every size.
+constexpr double kDegenerateSine = 1e-6;
 
 // ---------------------------------------------------------------- the oracle and the mistakes
 
@@ -56,12 +59,20 @@ enum class Scheme {
     AreaWeightedNotNormalised,  // Σ(b−a)×(c−a)
     Inward,                     // −N_v: wrong winding
     FirstFaceOnly,              // N of the first face that uses v
+    DegenerateByCrossLength,    // degenerate when ‖(b−a)×(c−a)‖ < 1e-6, without the edges' lengths
     LastFaceOnly,               // each face overwrites: N of the last face
     WeldedByPosition,           // the faces of every vertex at the same position
 };
 
 dvec3 corner(const Mesh& mesh, std::size_t triangle, int k) {
     return dvec3(mesh.positions[mesh.indices[3 * triangle + std::size_t(k)]]);
+}
+
+// Whether every index of the triangle names a vertex (vertex_normals.h: else it is no face).
+bool inRange(const Mesh& mesh, std::size_t triangle) {
+    for (int k = 0; k < 3; ++k)
+        if (mesh.indices[3 * triangle + std::size_t(k)] >= mesh.positions.size()) return false;
+    return true;
 }
 
 // (b−a)×(c−a): exact in double for float positions, so zero exactly when the face has no area.
@@ -71,6 +82,18 @@ dvec3 faceCross(const Mesh& mesh, std::size_t triangle) {
 }
 
 bool degenerate(const Mesh& mesh, std::size_t triangle) { return faceCross(mesh, triangle) == dvec3(0.0); }
+
+// vertex_normals.h's degenerate: the sine between the edges below kDegenerateSine (exactly
+// zero included); by the mistake, the cross product's length below it, whatever the edges.
+bool noNormal(const Mesh& mesh, std::size_t triangle, Scheme scheme) {
+    const dvec3 cross = faceCross(mesh, triangle);
+    if (cross == dvec3(0.0)) return true;
+    const double length = glm::length(cross);
+    if (scheme == Scheme::DegenerateByCrossLength) return length < kDegenerateSine;
+    const double edges = glm::length(corner(mesh, triangle, 1) - corner(mesh, triangle, 0)) *
+                         glm::length(corner(mesh, triangle, 2) - corner(mesh, triangle, 0));
+    return length < kDegenerateSine * edges;
+}
 
 dvec3 normalisedOrZero(const dvec3& v) {
     const double length = glm::length(v);
@@ -92,8 +115,9 @@ std::vector<dvec3> vertexNormals(const Mesh& mesh, Scheme scheme = Scheme::Lectu
     std::vector<dvec3> sums(mesh.positions.size(), dvec3(0.0));
     std::vector<bool> seen(mesh.positions.size(), false);
     for (std::size_t t = 0; t < mesh.triangles(); ++t) {
+        if (!inRange(mesh, t)) continue;  // an index outside positions: not a face
         const dvec3 cross = faceCross(mesh, t);
-        if (cross == dvec3(0.0)) continue;  // a degenerate face has no normal and adds nothing
+        if (noNormal(mesh, t, scheme)) continue;  // a degenerate face has no normal and adds nothing
         dvec3 face = areaWeighted ? cross : glm::normalize(cross);
         if (scheme == Scheme::Inward) face = -face;
         for (int k = 0; k < 3; ++k) {
@@ -130,6 +154,11 @@ const Diagnosis kMistakes[] = {
     {Scheme::FirstFaceOnly,
      "Your normals are the normal of only the first face around each vertex: N_v sums the unit normals N_i of "
      "every face that uses the vertex."},
+    {Scheme::DegenerateByCrossLength,
+     "Your test for a degenerate face compares ‖(b−a)×(c−a)‖ with a fixed number: the cross product grows with the "
+     "square of the face's size, so a small face with an area counts as degenerate and a big face of zero area "
+     "(within float rounding) does not. Compare the sine between the edges, ‖(b−a)×(c−a)‖/(‖b−a‖‖c−a‖), with 1e-6 "
+     "(vertex_normals.h): the same rule at every size."},
     {Scheme::LastFaceOnly,
      "Your normals are the normal of only the last face around each vertex: each face overwrote the vertex's "
      "normal (=) instead of adding to it (+=)."},
@@ -156,11 +185,12 @@ std::string namedMistake(const Mesh& mesh, const std::vector<vec3>& got) {
 
 // Runs the student's computeVertexNormals on each mesh in turn and compares with the lecture's
 // scheme. A compile error, crash, hang or exception fails the test and ends it.
-void expectLectureNormals(const std::vector<Mesh>& meshes) {
+void expectLectureNormals(const std::vector<Mesh>& meshes, const std::string& statement = kLectureScheme) {
     for (const Mesh& mesh : meshes) {
         std::vector<vec3> normals;
         if (!runStudentNormals(mesh, normals)) return;
         Expected expected;
+        expected.statement = statement;
         for (const dvec3& n : vertexNormals(mesh)) expected.normals.push_back(n);
         const auto result = matchesExpected(mesh, normals, expected, [&] { return namedMistake(mesh, normals); });
         if (!result) ADD_FAILURE() << result.message();
@@ -174,6 +204,7 @@ void expectLectureNormals(const std::vector<Mesh>& meshes) {
 Mesh checked(Mesh mesh) {
     mesh.zeroArea.assign(mesh.triangles(), false);
     for (std::size_t t = 0; t < mesh.triangles(); ++t) {
+        if (!inRange(mesh, t)) continue;  // not a face (outOfRange)
         mesh.zeroArea[t] = degenerate(mesh, t);
         const double cross = glm::length(faceCross(mesh, t));
         const double edges = glm::length(corner(mesh, t, 1) - corner(mesh, t, 0)) *
@@ -290,6 +321,72 @@ std::vector<Mesh> projectMeshes() {
             cube()};
 }
 
+// ---- where a face stops being one: thin faces at every size, and indices outside positions
+
+// Scales of the faces (object-space lengths), powers of two so that every edge and cross
+// product below is exact in float: whatever a student's float code computes, it computes it
+// exactly, and only the rule decides.
+const float kScales[] = {0x1p-20f, 0x1p-10f, 1.0f, 0x1p10f, 0x1p20f};
+// The sine between a thin face's edges: faces with an area (a sliver: 2^-16 ~ 1.5e-5 and
+// 2^-10 ~ 1e-3, above 1e-6), and faces of zero area within float rounding (2^-24 ~ 6e-8 and
+// 2^-31 ~ 5e-10, below 1e-6; and 0, collinear).
+const float kSliverSines[] = {0x1p-16f, 0x1p-10f};
+const float kNearlyFlatSines[] = {0x1p-24f, 0x1p-31f, 0.0f};
+
+// Per scale s and sine, the j-th at z0 = (2j + 1) s (no two hinges share a position): a hinge
+// of a face of normal +y, (0,0,z0) (0,0,z0 + s) (s,0,z0), and a thin face of normal +z against
+// it, (0,0,z0) (s,0,z0) (s, s sine, z0): the hinge's two shared vertices get normalize(+y + +z)
+// when the thin face counts, +y when it does not.
+Mesh thinFaces(const std::string& name, const float (&sines)[2], bool collinearToo) {
+    Mesh mesh{name, {}, {}};
+    for (float s : kScales) {
+        std::vector<float> all(std::begin(sines), std::end(sines));
+        if (collinearToo) all.push_back(0.0f);
+        for (std::size_t j = 0; j < all.size(); ++j) {
+            const float sine = all[j], z0 = float(2 * j + 1) * s;
+            const std::uint32_t a = std::uint32_t(mesh.positions.size());
+            mesh.positions.insert(mesh.positions.end(), {{0, 0, z0}, {0, 0, z0 + s}, {s, 0, z0}, {s, s * sine, z0}});
+            mesh.indices.insert(mesh.indices.end(), {a, a + 1, a + 2, a, a + 2, a + 3});
+        }
+    }
+    mesh.zeroArea.assign(mesh.triangles(), false);
+    for (std::size_t t = 0; t < mesh.triangles(); ++t) mesh.zeroArea[t] = noNormal(mesh, t, Scheme::Lecture);
+    return mesh;
+}
+
+Mesh slivers() {
+    return thinFaces("slivers at scales 2^-20 to 2^20 (thin faces whose edges are 2^-16 and 2^-10 radians apart: "
+                     "they have an area and a normal, and count)",
+                     kSliverSines, false);
+}
+Mesh nearlyFlat() {
+    const float sines[2] = {kNearlyFlatSines[0], kNearlyFlatSines[1]};
+    return thinFaces("faces of zero area within float rounding at scales 2^-20 to 2^20 (edges 2^-24 and 2^-31 "
+                     "radians apart, and collinear: degenerate, they add nothing)",
+                     sines, true);
+}
+
+// A fan of faces with, among them, triangles with an index outside positions: positions.size(),
+// far beyond it, and the largest index there is.
+Mesh outOfRange() {
+    Mesh mesh = irregularFan();
+    mesh.name = "an open fan of five faces among triangles whose indices lie outside positions (they are no faces "
+                "and add nothing; reading positions[i] there is out of bounds)";
+    const std::uint32_t n = std::uint32_t(mesh.positions.size());
+    constexpr std::uint32_t kFarBeyond = 1u << 28;  // positions' last byte plus some gigabytes
+    const std::uint32_t beyond[] = {n, n + kFarBeyond, 0xFFFFFFFFu};
+    std::vector<std::uint32_t> indices;
+    for (std::size_t t = 0; t < mesh.triangles(); ++t) {
+        indices.insert(indices.end(), mesh.indices.begin() + std::ptrdiff_t(3 * t), mesh.indices.begin() + std::ptrdiff_t(3 * t + 3));
+        const std::uint32_t out = beyond[t % std::size(beyond)];
+        const std::uint32_t tri[3] = {0, std::uint32_t(t + 1), out};
+        for (int k = 0; k < 3; ++k) indices.push_back(tri[(k + t) % 3]);  // outside at every corner in turn
+    }
+    mesh.indices = indices;
+    mesh.zeroArea.assign(mesh.triangles(), false);
+    return mesh;
+}
+
 // ---------------------------------------------------------------- the public tests' likely mistakes
 
 }  // namespace
@@ -306,6 +403,13 @@ namespace {
 
 GRADED_TEST(Lab04, AveragesFaceNormals, 6) {
     expectLectureNormals({irregularPyramid(), irregularFan(), sharedRoof()});
+    expectLectureNormals({slivers(), nearlyFlat()},
+                         kLectureScheme + ", over the faces with an area: a face is degenerate (no normal, it adds "
+                                          "nothing) when the sine between its edges, ‖(b−a)×(c−a)‖/(‖b−a‖‖c−a‖), is "
+                                          "below 1e-6, at every size (vertex_normals.h)");
+    expectLectureNormals({outOfRange()}, kLectureScheme + ", over the faces: a triangle with an index that is not "
+                                                          "< positions.size() is no face and adds nothing "
+                                                          "(vertex_normals.h)");
 }
 
 GRADED_TEST(Lab04, SharedAndUnsharedVertices, 4) {
