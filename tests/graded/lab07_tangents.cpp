@@ -65,6 +65,7 @@ enum class Rule {
     GramSchmidtAdds,             // t = sumT + (N·sumT) N
     DetZeroNotSkipped,           // f = 1/0: NaN at the triangle's vertices
     NoFallback,                  // t/|t| where t = 0: NaN, or (0, 0, 0)
+    BitangentOfLastFace,         // sumB = B of the last triangle (=, not +=): w from that one
 };
 
 // What a rule gives a vertex.
@@ -109,7 +110,11 @@ Sums sumsOf(const Mesh& mesh, Rule rule) {
         dvec3 b = f * (d1.x * e2 - d2.x * e1);
         if (rule == Rule::TAlongV) std::swap(t, b);
         if (rule == Rule::TriangleTangentsNormalised) t = glm::normalize(t), b = glm::normalize(b);
-        for (int k = 0; k < 3; ++k) sums.t[v[k]] += t, sums.b[v[k]] += b, sums.termLengths[v[k]] += glm::length(t);
+        for (int k = 0; k < 3; ++k) {
+            sums.t[v[k]] += t, sums.termLengths[v[k]] += glm::length(t);
+            if (rule == Rule::BitangentOfLastFace) sums.b[v[k]] = b;
+            else sums.b[v[k]] += b;
+        }
     }
     return sums;
 }
@@ -197,6 +202,10 @@ const Mistake kMistakes[] = {
     {Rule::DetZeroNotSkipped,
      "you did not skip the triangles without uv area (det = 0: uvs equal or on a line): f = 1/det is infinite "
      "there, and NaN reaches their vertices. Skip them: they add nothing."},
+    {Rule::BitangentOfLastFace,
+     "your w follows the B of only the last triangle around the vertex: sumB must SUM every triangle's B = f (du1 E2 "
+     "− du2 E1), as sumT sums T (each = overwrote it instead of +=). Where a vertex's triangles disagree (a uv "
+     "mirror seam), w = −1 only where cross(N, T)·sumB < 0 for the sum."},
     {Rule::NoFallback,
      "you have no fallback where t has no direction: a vertex no triangle with uv area uses (sumT = 0), or whose "
      "normal lies along sumT, gets t/|t| = 0/0 = NaN or no direction. Give it any unit vector perpendicular to N "
@@ -368,6 +377,20 @@ struct PatchSize {
 };
 // A random mesh of patches (none sharing a vertex), drawn from makeRandom(stream), and with
 // `extras`, triangles without uv area and unused vertices among them.
+// Three triangles in the plane z = 0 (normals +z) around vertex 0: uv = (x, y) on the first
+// two (T = +x, B = +y), uv = (x, −y) on the last (v mirrored: T = +x, B = −y). sumB at vertex
+// 0 is +y, so its frame is right-handed (w = +1) though its last triangle's B alone says −1;
+// vertices 5 and 6, in the mirrored triangle only, are left-handed (w = −1). Object space.
+Mesh mirroredInVLast() {
+    Mesh mesh{"three triangles around vertex 0 in the plane z = 0, the last with v mirrored (uv = (x, -y)): "
+              "sumB at vertex 0 is B + B - B",
+              {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}, {0.5f, -1, 0}, {1, -0.5f, 0}},
+              std::vector<vec3>(7, vec3(0, 0, 1)),
+              {{0, 0}, {1, 0}, {0, 1}, {-1, 0}, {0, -1}, {0.5f, 1}, {1, 0.5f}},
+              {0, 1, 2, 0, 3, 4, 0, 5, 6}};
+    return conditioned(mesh);
+}
+
 Mesh randomMesh(std::uint32_t stream, const std::string& name, const std::vector<PatchSize>& patches, bool extras) {
     constexpr int kUnusedFirst = 2, kUnusedBetween = 1, kUnusedLast = 3;
     graded::Random random = makeRandom(stream);
@@ -415,7 +438,8 @@ GRADED_TEST(Lab07, MirroredDegenerateAndUnused, 5) {
                    randomMesh(5,
                               "three random patches with u mirrored, among triangles without uv area and "
                               "vertices no triangle uses",
-                              {{2, 2, true}, {5, 3, true}, {3, 1, true}}, true)},
+                              {{2, 2, true}, {5, 3, true}, {3, 1, true}}, true),
+                   mirroredInVLast()},
                   "tangents.h's formula, where the texture is mirrored too (det < 0: f = 1/det turns T and B round, "
                   "and the frame is left-handed, w = −1); a triangle without uv area (det = 0) adds nothing; where t "
                   "has no direction the fallback frame (any unit T perpendicular to N, w = +1)");
