@@ -326,12 +326,41 @@ GRADED_TEST(Lab06, ReflectDirectionMatchesFormula, 4) {
     expectOk(graded::matchesOracleOrSuspect(kReflectCheck, kReflectSuspects, cases, got, graded::MostOf::WrongResults));
 }
 
+// environment.glsl states the range of latLongUv's uv: u = atan(d.x, -d.z) / (2 pi) + 0.5 and
+// v = asin(d.y) / pi + 0.5 both lie in [0, 1]. u + 1 samples the same texel under GL_REPEAT,
+// so the formula test (u modulo 1) cannot tell it; the range can. A float's rounding of the
+// formula may pass an end by this much.
+constexpr float kUvRangeSlack = 1e-6f;
+// Directions on either side of the seam (+Z, u = 0 and 1), a hair off it, in world space.
+constexpr float kSeamOffsets[] = {1e-6f, 1e-3f, 0.1f};
+
+void expectUvInRange(const std::string& function, const std::vector<GpuCase>& cases, const std::vector<glm::vec4>& got) {
+    int outside = 0;
+    size_t shown = 0;
+    for (size_t i = 0; i < cases.size(); ++i) {
+        const bool inside = finite(got[i]) && got[i].x >= -kUvRangeSlack && got[i].x <= 1.0f + kUvRangeSlack &&
+                            got[i].y >= -kUvRangeSlack && got[i].y <= 1.0f + kUvRangeSlack;
+        if (!inside && outside++ == 0) shown = i;
+    }
+    if (outside == 0) return;
+    ADD_FAILURE() << function << " returns a uv outside [0, 1] x [0, 1] for " << outside << " of " << cases.size()
+                  << " directions. For example d = " << str(directionOf(cases[shown])) << ": yours ("
+                  << str(got[shown].x) << ", " << str(got[shown].y) << ").\n球面环境贴图: u = atan(d.x, -d.z) / (2 pi) "
+                  << "+ 0.5 runs from 0 to 1 once around (0 and 1 are +Z), v = asin(d.y) / pi + 0.5 from 0 straight "
+                     "down to 1 straight up (environment.glsl). A u a whole turn off (u + 1, u - 1) samples the same "
+                     "texel only under GL_REPEAT; it is not the map's coordinate.";
+}
+
 GRADED_TEST(Lab06, LatLongUvMatchesFormula, 5) {
-    const std::vector<GpuCase> cases = makeDirections();
+    std::vector<GpuCase> cases = makeDirections();  // random, the axes (the poles +-Y), the cube's edges
+    for (const float x : kSeamOffsets)
+        for (const float y : {0.0f, 0.5f, -0.5f})
+            for (const float side : {1.0f, -1.0f}) cases.push_back({{glm::vec4(side * x, y, 1.0f, 0.0f)}});
     const auto got = graded::runStudent({kFile}, "result = vec4(latLongUv(in0.xyz), 0.0, 0.0);", cases);
     expectUvMatches("latLongUv", cases, got, oracle::latLongUv, kLatLongSuspects, true,
                     "With d normalised: u = atan(d.x, -d.z) / (2 pi) + 0.5, v = asin(d.y) / pi + 0.5 (u = 0 and u = 1 "
                     "are the same meridian, +Z).");
+    expectUvInRange("latLongUv", cases, got);
 }
 
 GRADED_TEST(Lab06, MirrorBallUvMatchesFormula, 4) {
