@@ -684,7 +684,10 @@ GRADED_DIAGNOSIS(Lab08, PcssMatchesRayTraced, ShadowViewSeen, seen) {
 
 GRADED_TEST(Lab08, ShadowCoordinatesMatchFormula, 4) { expectMatches(kCoordinates); }
 GRADED_TEST(Lab08, ShadowTestMatchesFormula, 4) { expectMatches(kShadowTest); }
-GRADED_TEST(Lab08, SlopeScaledBiasMatchesFormula, 4) { expectMatches(kSlopeBias); }
+GRADED_TEST(Lab08, SlopeScaledBiasMatchesFormula, 4) {
+    expectSlopeBiasInViews();  // the same function in the acne view (lab08_inputs.h)
+    expectMatches(kSlopeBias);
+}
 GRADED_TEST(Lab08, PcfMatchesFormula, 5) { expectMatches(kPcf); }
 GRADED_TEST(Lab08, BlockerDepthMatchesFormula, 4) { expectMatches(kBlocker); }
 GRADED_TEST(Lab08, PenumbraWidthMatchesFormula, 3) { expectMatches(kPenumbra); }

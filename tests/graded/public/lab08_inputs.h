@@ -14,8 +14,11 @@
 #include <cstdint>
 #include <cstdio>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/constants.hpp>
@@ -351,5 +354,67 @@ inline bool looksShadowed(const glm::ivec3& colour) {
 struct ShadowViewSeen {
     std::string test;   // what the view test checked
 };
+
+// ---------------------------------------------------------------- the slope-scaled bias in the views
+
+// slopeScaledBias = constantBias + slopeBias tan(theta) is never less than constantBias, and
+// shadowTest's point moves towards the light by the bias (coords.z - bias > the map's depth),
+// so a larger bias can only light more of the floor. In the acne view (its panels: bias 0,
+// the constant bias, your slope-scaled bias with the same constant, far too large), the
+// lit floor (by ray casting, kAcneBandTexels texels from the shadows' edges left out) that
+// the constant-bias panel shows lit must be lit in the slope-scaled panel too, where the
+// constant panel shows no acne itself (so that shadowTest takes the bias as the lecture
+// does: a mistake there is its own tests'). A slopeScaledBias right in its function tests
+// but smaller in the views (a view's uniforms, a view's inputs) fails this.
+constexpr int kAcneNoBiasPanel = 0, kAcneConstantPanel = 1, kAcneSlopePanel = 2;
+constexpr float kAcneBandTexels = 4.0f;
+constexpr float kAcneMostShare = 0.001f;  // of the lit floor in shadow, as NoAcneWithBias allows
+
+// The share of the acne view's panel `index` that shows the lit floor in shadow; `counted`
+// the lit floor pixels looked at, `example` the first in shadow. WORLD space points.
+inline float acneShareOf(const sandbox::Image& image, int index, int& counted, FloorPixel& example) {
+    const glm::vec3 light = directionalLightPosition(sm::kLightDirection);
+    const float band = kAcneBandTexels * texelWidth();
+    const sandbox::scene::Panel panel = sandbox::scene::panelAt(sm::kAcneLayout, image.width, image.height, index);
+    int acne = 0;
+    counted = 0;
+    for (const FloorPixel& f : FloorView(panel, sm::kAcneEye, sm::kAcneTarget).interior()) {
+        if (inShadow(f.point, light) || nearShadowEdge(f.point, light, band)) continue;
+        ++counted;
+        if (looksShadowed(graded::rgb(image, panel.x + f.x, panel.y + f.y)) && acne++ == 0) example = f;
+    }
+    return counted ? float(acne) / float(counted) : 0.0f;
+}
+
+// "" when the slope-scaled panel is as free of acne as the constant one (or the constant
+// one has acne: shadowTest's own tests say why); the failure otherwise.
+inline std::string slopeBiasInViewsFailure() {
+    sandbox::Image image;
+    try {
+        image = studentAcneView();
+    } catch (const std::exception&) {
+        return "";  // the view tests report a shader that does not build or run
+    }
+    int counted = 0;
+    FloorPixel example{-1, -1, glm::vec3(0.0f)};
+    const float constant = acneShareOf(image, kAcneConstantPanel, counted, example);
+    if (counted == 0 || constant > kAcneMostShare) return "";
+    const float slope = acneShareOf(image, kAcneSlopePanel, counted, example);
+    if (slope <= constant + kAcneMostShare) return "";
+    const sandbox::scene::Panel panel = sandbox::scene::panelAt(sm::kAcneLayout, image.width, image.height, kAcneSlopePanel);
+    return "Your slopeScaledBias computes less in the lab's views than in this test: in the acne view your "
+           "slope-scaled bias (bottom left) leaves " + grading::str(100.0f * slope) + " % of the lit floor in shadow "
+           "(acne, 自遮挡), e.g. " + graded::pixelName(panel.x + example.x, panel.y + example.y, image.height) +
+           " (the floor at world (" + grading::str(example.point.x) + ", 0, " + grading::str(example.point.z) +
+           ")), where the constant bias alone (top right) leaves " + grading::str(100.0f * constant) +
+           " %. bias = constantBias + slopeBias tan(theta) is never less than constantBias, and a larger bias only "
+           "lights more of the floor, so a function must compute its formula wherever it runs (nothing in the "
+           "uniforms or its inputs may change what it computes); this test cannot count yours.";
+}
+
+inline void expectSlopeBiasInViews() {
+    const std::string failure = slopeBiasInViewsFailure();
+    if (!failure.empty()) ADD_FAILURE() << failure;
+}
 
 }  // namespace lab08

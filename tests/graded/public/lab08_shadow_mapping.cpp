@@ -283,6 +283,7 @@ GRADED_TEST(Lab08, ShadowTestSeesNearerPoints, 4) {
 // ---------------------------------------------------------------- the slope-scaled bias
 
 GRADED_TEST(Lab08, SlopeScaledBiasGrowsAsTangent, 3) {
+    expectSlopeBiasInViews();  // the same function in the acne view (lab08_inputs.h)
     // A surface at angle theta to the light changes depth by tan(theta) per texel: at known
     // angles, bias = constantBias + slopeBias tan(theta); where n . l < kMinCosine (grazing
     // light, or light from behind), tan of the clamp's angle: finite.
@@ -583,22 +584,14 @@ GRADED_TEST(Lab08, NoAcneWithBias, 3) {
     // 比较 — that proves the view shows acne; with the constant bias (top right) and your
     // slope-scaled bias (bottom left) no lit pixel may be in shadow.
     constexpr float kLeastAcneShare = 0.2f;   // bias 0: at least this share of the lit floor in shadow
-    constexpr float kMostAcneShare = 0.001f;  // with a bias: at most this
-    constexpr int kNoBiasPanel = 0, kConstantPanel = 1, kSlopePanel = 2;
+    constexpr float kMostAcneShare = kAcneMostShare;  // with a bias: at most this (lab08_inputs.h)
+    constexpr int kNoBiasPanel = kAcneNoBiasPanel, kConstantPanel = kAcneConstantPanel, kSlopePanel = kAcneSlopePanel;
     constexpr int kLeastPixels = 4000;
+    static_assert(kEdgeBandTexels == kAcneBandTexels, "the acne view's lit floor as the other view tests see it");
     const sandbox::Image image = studentAcneView();
-    const glm::vec3 light = directionalLightPosition(sm::kLightDirection);
-    const float band = kEdgeBandTexels * texelWidth();
+    // The lit floor (by ray casting, away from the shadows' edges) in shadow (lab08_inputs.h).
     const auto acneShare = [&](int index, int& counted, FloorPixel& example) {
-        const Panel panel = panelOf(image, sm::kAcneLayout, index);
-        int acne = 0;
-        counted = 0;
-        for (const FloorPixel& f : FloorView(panel, sm::kAcneEye, sm::kAcneTarget).interior()) {
-            if (inShadow(f.point, light) || nearShadowEdge(f.point, light, band)) continue;
-            ++counted;
-            if (looksShadowed(graded::rgb(image, panel.x + f.x, panel.y + f.y)) && acne++ == 0) example = f;
-        }
-        return counted ? float(acne) / float(counted) : 0.0f;
+        return acneShareOf(image, index, counted, example);
     };
     std::string failures;
     int counted = 0;
