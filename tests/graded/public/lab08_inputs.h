@@ -413,7 +413,7 @@ inline std::string slopeBiasInViewsFailure() {
 }
 
 inline void expectSlopeBiasInViews() {
-    const std::string failure = slopeBiasInViewsFailure();
+    static const std::string failure = slopeBiasInViewsFailure();  // once per process: two tests ask
     if (!failure.empty()) ADD_FAILURE() << failure;
 }
 
