@@ -219,8 +219,9 @@ VIEW_GOALS_MS = {
     "07_bump_mapping": {},
     "08_shadow_mapping": {"soft": 1000.0 / 30.0, "ray_traced": 1000.0 / 30.0},
 }
-# Issue 7's goal: grading contained is at most this much slower than the grader before it.
-CONTAINMENT_GOAL_RATIO = 1.5
+# Grading is at most this much slower than the grader before it (--baseline-grader): issue 7's
+# 1.5 for containment, 1.2 for the jail's hardening (issue 22).
+CONTAINMENT_GOAL_RATIO = 1.2
 
 
 def time_grader(grader, env, runs, scratch, labs=GRADING_LABS):

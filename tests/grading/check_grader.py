@@ -16,7 +16,7 @@ them, so only the mistake costs points. The header:
 Optional lines:
     passes: Lab04.RandomMeshes      that test must still pass (a crash or a hang in one test
                                     must not cost the others)
-    args: --test-timeout 3          more arguments for the grader (a hang must not take 30 s)
+    args: --test-timeout 10         more arguments for the grader (a hang must not take 30 s)
     other_labs: full marks          grade every lab, not only the mistake's: every other lab
                                     must get full marks (a mistake costs points once, in its lab)
     remove: shaders/01_diffuse/diffuse.glsl

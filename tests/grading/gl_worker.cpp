@@ -298,7 +298,7 @@ public:
         const std::vector<std::string> calls = evaluate ? calledNames(m.at("body")) : std::vector<std::string>{};
         for (const std::string& name : calls)
             if (const auto it = timedOutFunctions_.find(name); it != timedOutFunctions_.end()) {
-                currentTestHitWallClock() = true;
+                noteAfterTimeOut();
                 throw StudentCodeFailed("your " + name + " timed out earlier (in " + it->second +
                                         "), so this test did not run it again");
             }
@@ -431,7 +431,7 @@ private:
         const bool inView = functions.empty();
         for (const std::string& f : culprits) timedOut_.emplace(f, TimeOut{currentTestName(), inView});
         for (const std::string& name : functions) timedOutFunctions_.emplace(name, currentTestName());
-        currentTestHitWallClock() = true;
+        noteTimedOut();
         throw StudentCodeFailed("your shader timed out after " + str(float(seconds)) + " s in " + listed(culprits) +
                                 " (a loop that never ends?); this lab's later tests that use it fail at once");
     }
@@ -441,7 +441,7 @@ private:
         if (kind == "skipped") {
             const std::string& file = reply.at("file");
             const auto it = timedOut_.find(file);
-            currentTestHitWallClock() = true;
+            noteAfterTimeOut();
             throw StudentCodeFailed("your " + listed({file}) + " timed out earlier (in " +
                                     (it == timedOut_.end() ? std::string("another test") : it->second.test) +
                                     "), so this test did not run it again");

@@ -119,7 +119,7 @@ public:
     void OnTestStart(const ::testing::TestInfo& info) override {
         currentImages().clear();
         currentPlots().clear();
-        currentTestHitWallClock() = false;
+        clearWallClock();
         messages_.clear();
         write(startLine(infoOf(info)));
         // The default action of SIGALRM ends the process: a hang becomes "timed out".
@@ -136,7 +136,7 @@ public:
         r.message = cutSubmissionText(messages_);  // each part holds a submission's text, maybe several
         for (const auto& i : currentImages()) r.images.push_back({i.label, i.expected, i.yours, i.diff, i.differing});
         r.plots = currentPlots();
-        r.hitWallClock = !r.passed && currentTestHitWallClock();
+        r.wallClock = r.passed ? WallClock::None : currentTestWallClock();
         write(endLine(r));
     }
 
@@ -274,6 +274,76 @@ std::vector<std::string> missingFiles(const std::string& submission, const std::
     return missing;
 }
 
+using Results = std::map<std::string, TestResult>;  // by full name
+
+// The tests of a run that the wall clock (or a kill from outside) ended, and those that did not
+// run because student code had timed out in an earlier test.
+struct WallClockEnds {
+    std::vector<GradedTestInfo> timedOut, afterTimeOut;
+};
+
+// Runs `remaining` in children until each has a result in `done`: a child that crashes or
+// hangs costs the test it was in, and the tests after it run in a new child.
+WallClockEnds runTests(int lab, std::vector<GradedTestInfo> remaining, const Arguments& a, const std::string& self,
+                       Results& done) {
+    WallClockEnds ends;
+    const auto note = [&](const std::string& name, WallClock how) {
+        for (const auto& t : remaining)
+            if (t.fullName() == name) (how == WallClock::TimedOut ? ends.timedOut : ends.afterTimeOut).push_back(t);
+    };
+    while (!remaining.empty()) {
+        const ChildRun run = runChildOn(lab, remaining, a, self);
+        const sandbox::ProcessResult& p = run.process;
+        for (const TestResult& r : run.report.finished) {
+            done[r.test.fullName()] = r;
+            if (r.wallClock != WallClock::None) note(r.test.fullName(), r.wallClock);
+        }
+        // The test that started and never ended is the one that crashed or hung.
+        const std::string culprit = unfinished(run.report, done);
+        if (!culprit.empty()) {
+            done[culprit].message = "your code " + describeEnd(p, a.testSeconds) + " during this test";
+            if (endedByWallClockOrOutside(p)) {
+                done[culprit].wallClock = WallClock::TimedOut;
+                note(culprit, WallClock::TimedOut);
+            }
+        } else if (run.report.finished.empty()) {
+            // Nothing ran at all: the child could not start (no GL context, say).
+            const std::string why = "the grader could not run this lab's tests (" + describeEnd(p, a.testSeconds) +
+                                    "): " + cutSubmissionText(p.err);
+            for (const auto& t : remaining) done[t.fullName()] = TestResult{t, false, why, {}};
+        }
+        std::vector<GradedTestInfo> next;
+        for (const auto& t : remaining)
+            if (!done.count(t.fullName())) next.push_back(t);
+        if (next.size() == remaining.size()) break;  // no progress: give up on the rest
+        remaining = next;
+    }
+    return ends;
+}
+
+// A busy machine (other graders, a class graded in parallel) must not cost points: each test
+// the wall clock ended runs once more alone. Where it then ends in time, the clock was at
+// fault, and the tests skipped after it ("timed out earlier") run again, together, once. A
+// test that times out alone too truly hangs: its result stands, with the machine's load named,
+// and so do the rest, so that a hang costs its lab its time limit about twice, not once a test.
+void retryWallClockEnds(int lab, const WallClockEnds& ends, const Arguments& a, const std::string& self,
+                        Results& done) {
+    bool clockAtFault = false;
+    for (const GradedTestInfo& t : ends.timedOut) {
+        Results alone;
+        runTests(lab, {t}, a, self, alone);
+        TestResult& r = alone[t.fullName()];
+        if (r.passed || r.wallClock == WallClock::None) {
+            done[t.fullName()] = r;
+            clockAtFault = true;
+            continue;
+        }
+        done[t.fullName()].message += "\n(the same when run again alone; " + machineLoad() + ")";
+        return;
+    }
+    if (clockAtFault && !ends.afterTimeOut.empty()) runTests(lab, ends.afterTimeOut, a, self, done);
+}
+
 // `nothingSubmitted`: the submission has none of the lab's student files, so the lab is not
 // run and every test says what to upload.
 LabResult gradeLab(int lab, const Arguments& a, const std::string& self, bool nothingSubmitted) {
@@ -287,52 +357,7 @@ LabResult gradeLab(int lab, const Arguments& a, const std::string& self, bool no
         return result;
     }
     std::map<std::string, TestResult> done;
-    std::vector<GradedTestInfo> again;  // ended by the wall clock or from outside: run once more alone
-    while (!remaining.empty()) {
-        const ChildRun run = runChildOn(lab, remaining, a, self);
-        const sandbox::ProcessResult& p = run.process;
-        for (const TestResult& r : run.report.finished) {
-            done[r.test.fullName()] = r;
-            if (r.hitWallClock)
-                for (const auto& t : remaining)
-                    if (t.fullName() == r.test.fullName()) again.push_back(t);
-        }
-        // The test that started and never ended is the one that crashed or hung.
-        const std::string culprit = unfinished(run.report, done);
-        if (!culprit.empty()) {
-            done[culprit].message = "your code " + describeEnd(p, a.testSeconds) + " during this test";
-            if (endedByWallClockOrOutside(p))
-                for (const auto& t : remaining)
-                    if (t.fullName() == culprit) again.push_back(t);
-        } else if (run.report.finished.empty()) {
-            // Nothing ran at all: the child could not start (no GL context, say).
-            const std::string why = "the grader could not run this lab's tests (" + describeEnd(p, a.testSeconds) +
-                                    "): " + cutSubmissionText(p.err);
-            for (const auto& t : remaining) done[t.fullName()] = TestResult{t, false, why, {}};
-        }
-        std::vector<GradedTestInfo> next;
-        for (const auto& t : remaining)
-            if (!done.count(t.fullName())) next.push_back(t);
-        if (next.size() == remaining.size()) break;  // no progress: give up on the rest
-        remaining = next;
-    }
-    // A busy machine (other graders, a class graded in parallel) must not cost points: a test
-    // the wall clock or a kill from outside ended costs them only if it ends so again alone.
-    // Once one does, the student's code truly hangs: the rest keep their first result, so a
-    // hang costs its lab the time limit about twice, not once a test.
-    for (const GradedTestInfo& t : again) {
-        const ChildRun run = runChildOn(lab, {t}, a, self);
-        const auto alone = std::find_if(run.report.finished.begin(), run.report.finished.end(),
-                                        [&](const TestResult& r) { return r.test.fullName() == t.fullName(); });
-        if (alone != run.report.finished.end() && !alone->hitWallClock) {
-            done[t.fullName()] = *alone;
-            continue;
-        }
-        TestResult& r = done[t.fullName()];
-        if (alone != run.report.finished.end()) r = *alone;
-        r.message += "\n(the same when run again alone; " + machineLoad() + ")";
-        break;
-    }
+    retryWallClockEnds(lab, runTests(lab, remaining, a, self, done), a, self, done);
     for (const GradedTestInfo& t : testsToRun(lab, a)) {
         TestResult r = done.count(t.fullName()) ? done[t.fullName()] : TestResult{t, false, "not run", {}};
         r.test = t;

@@ -526,10 +526,19 @@ std::vector<ImageArtefact>& currentImages() {
     return images;
 }
 
-bool& currentTestHitWallClock() {
-    static bool hit = false;
-    return hit;
+namespace {
+WallClock& wallClockOfTest() {
+    static WallClock end = WallClock::None;
+    return end;
 }
+}  // namespace
+
+WallClock currentTestWallClock() { return wallClockOfTest(); }
+void noteTimedOut() { wallClockOfTest() = WallClock::TimedOut; }
+void noteAfterTimeOut() {
+    if (wallClockOfTest() == WallClock::None) wallClockOfTest() = WallClock::AfterTimeOut;
+}
+void clearWallClock() { wallClockOfTest() = WallClock::None; }
 
 std::vector<FunctionPlot>& currentPlots() {
     static std::vector<FunctionPlot> plots;

@@ -15,6 +15,7 @@
 #include "image/compare.h"
 #include "image/image.h"
 #include "function_plot.h"
+#include "results.h"
 #include "worker_protocol.h"
 
 namespace grading {
@@ -135,10 +136,12 @@ struct ImageArtefact {
 };
 std::vector<ImageArtefact>& currentImages();
 
-// Whether student code run for the current test was stopped by the wall clock (a time-out, or
-// "timed out earlier"): on a busy machine that is not the student's fault alone, so the
-// grader's parent runs such a test once more alone before it costs points.
-bool& currentTestHitWallClock();
+// How the wall clock ended the current test's student code (results.h): noteTimedOut() where
+// it timed out, noteAfterTimeOut() where it did not run because it had earlier.
+WallClock currentTestWallClock();
+void noteTimedOut();
+void noteAfterTimeOut();
+void clearWallClock();
 
 // The function plots the current test has recorded (function_check.h's matchesOracle), for
 // the listener; recording a function's plot again replaces the earlier one (a test may check

@@ -148,10 +148,15 @@ int LabResult::maxScore() const {
     return s;
 }
 
-// A test's end in the child's report: passed, failed, or failed with a wall-clock time-out.
+// A test's end in the child's report: passed, or failed, with how the wall clock ended it.
 constexpr const char* kPassed = "passed";
 constexpr const char* kFailed = "failed";
 constexpr const char* kTimedOut = "timed-out";
+constexpr const char* kAfterTimeOut = "after-time-out";
+
+const char* statusOf(WallClock end) {
+    return end == WallClock::TimedOut ? kTimedOut : end == WallClock::AfterTimeOut ? kAfterTimeOut : kFailed;
+}
 
 std::string startLine(const GradedTestInfo& test) { return "start" + std::string(1, kField) + test.fullName() + "\n"; }
 
@@ -166,8 +171,7 @@ std::string endLine(const TestResult& r) {
     }
     std::string line = "end";
     for (const std::string& f :
-         {r.test.fullName(), std::string(r.passed ? kPassed : r.hitWallClock ? kTimedOut : kFailed), r.message, images,
-          encodePlots(r.plots)})
+         {r.test.fullName(), std::string(r.passed ? kPassed : statusOf(r.wallClock)), r.message, images, encodePlots(r.plots)})
         line += kField + escapeLine(f);
     return line + "\n";
 }
@@ -184,7 +188,7 @@ ChildReport parseChildReport(const std::string& text) {
         r.test.suite = full.substr(0, full.find('.'));
         r.test.name = full.substr(full.find('.') + 1);
         r.passed = f[2] == kPassed;
-        r.hitWallClock = f[2] == kTimedOut;
+        r.wallClock = f[2] == kTimedOut ? WallClock::TimedOut : f[2] == kAfterTimeOut ? WallClock::AfterTimeOut : WallClock::None;
         r.message = unescapeLine(f[3]);
         const std::string images = unescapeLine(f[4]);
         if (!images.empty())

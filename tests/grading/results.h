@@ -18,13 +18,21 @@ struct ImageTriple {
     double differing = 0;  // the share of pixels that differ from the reference, 0..1
 };
 
+// How the wall clock ended a failed test's student code: on a busy machine that is not the
+// student's fault alone, so the grader's parent runs such a test again before it costs points.
+enum class WallClock {
+    None,
+    TimedOut,      // student code run for this test timed out
+    AfterTimeOut,  // it did not run, because it had timed out in an earlier test ("timed out earlier")
+};
+
 struct TestResult {
     GradedTestInfo test;
     bool passed = false;
     std::string message;  // feedback; empty when passed
     std::vector<ImageTriple> images;
     std::vector<FunctionPlot> plots;  // a function test's yours against expected (function_plot.h)
-    bool hitWallClock = false;        // failed with student code stopped by the wall clock (harness.h)
+    WallClock wallClock = WallClock::None;  // when failed
     int score() const { return passed ? test.points : 0; }
 };
 

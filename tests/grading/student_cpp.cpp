@@ -302,7 +302,7 @@ StudentRun runStudentProgram(const StudentBuild& build, const std::string& input
     }
     if (auto it = timedOutPrograms().find(build.executable); it != timedOutPrograms().end()) {
         run.failure = "timed out earlier (in " + it->second + "), so this test did not run it again";
-        currentTestHitWallClock() = true;
+        noteAfterTimeOut();
         return run;
     }
     const std::string dir = freshFolder("run");
@@ -334,7 +334,7 @@ StudentRun runStudentProgram(const StudentBuild& build, const std::string& input
                        output.compare(output.size() - endLine.size(), endLine.size(), endLine) == 0;
     if (result.timedOut) {
         timedOutPrograms().emplace(build.executable, currentTestName());
-        currentTestHitWallClock() = true;
+        noteTimedOut();
         run.failure = result.describe(options.timeoutSeconds);
     } else if (!result.exited) {
         run.failure = describeJailedEnd(result, jailed, options.timeoutSeconds);

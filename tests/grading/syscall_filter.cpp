@@ -48,9 +48,10 @@ constexpr const char* kAllowed[] = {
     "timer_delete",
     // time
     "nanosleep", "clock_nanosleep", "clock_gettime", "clock_getres", "gettimeofday", "time",
-    // sockets, AF_UNIX only (socket and socketpair are checked below)
-    "connect", "accept", "accept4", "bind", "listen", "shutdown", "sendto", "recvfrom", "sendmsg", "recvmsg",
-    "sendmmsg", "recvmmsg", "getsockname", "getpeername", "setsockopt", "getsockopt",
+    // sockets, AF_UNIX only (socket and socketpair are checked below), and no server: bind()
+    // could take the abstract names other graders lease their jail users by
+    "connect", "shutdown", "sendto", "recvfrom", "sendmsg", "recvmsg", "sendmmsg", "recvmmsg", "getsockname",
+    "getpeername", "setsockopt", "getsockopt",
 };
 
 // clone() may start threads and processes, never in new namespaces.

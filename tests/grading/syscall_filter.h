@@ -2,7 +2,8 @@
 // The system calls student code may make: an allow-list (what the compiler, the GL worker on
 // llvmpipe and a probe need; everything else fails with EPERM), as a seccomp BPF program.
 // Denied among others: io_uring (it opens sockets the socket() rule never sees), every socket
-// family but AF_UNIX, namespaces (unshare, setns, clone with CLONE_NEW*), ptrace and
+// family but AF_UNIX, bind() and listen() (no server of its own, no abstract name taken),
+// namespaces (unshare, setns, clone with CLONE_NEW*), ptrace and
 // process_vm_*, inotify and fanotify, System V IPC and POSIX message queues (shared by every
 // process of the machine without namespaces), mount, bpf, perf_event_open, keyrings.
 #include <linux/filter.h>
