@@ -377,8 +377,8 @@ std::string describeContainment(Containment level) {
                                "descriptor of the grader's closed";
     // What no level here bounds: said where the instructor reads the grade.
     const std::string unbounded =
-        JailCgroup::available() ? ", the memory of all of a jail's processes together bounded (" +
-                                      std::to_string(Limits{}.jailMemoryBytes / kMiB) + " MiB, a cgroup)"
+        JailCgroup::available() ? ", the memory of all of a jail's processes together bounded (a cgroup per jail, " +
+                                      std::to_string(Limits{}.jailMemoryBytes / kMiB) + " MiB for student C++)"
                                 : "; not bounded: the memory of all its processes together (no cgroup can be made here)";
     switch (level) {
         case Containment::Namespaces:

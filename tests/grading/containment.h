@@ -55,9 +55,9 @@ struct Limits {
     std::uint64_t processes = 64;             // processes and threads of the jail's user
     std::uint64_t fileBytes = 64 * kMiB;      // the largest file it may write
     std::uint64_t openFiles = 256;
-    // All its processes together (a cgroup, jail_cgroup.h): above a probe's own 4 GiB, so that one
-    // process meets its address-space limit (std::bad_alloc) first.
-    std::uint64_t jailMemoryBytes = 5120 * kMiB;
+    // All its processes together (a cgroup, jail_cgroup.h), no swap. A compile or a probe needs
+    // a few hundred MiB.
+    std::uint64_t jailMemoryBytes = 1536 * kMiB;
 };
 
 struct Jail {

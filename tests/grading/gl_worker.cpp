@@ -41,6 +41,8 @@ constexpr double kWorkerCpuSeconds = 1800.0;
 // llvmpipe's JIT and its threads (one per core) need room of their own.
 constexpr std::uint64_t kWorkerMemoryBytes = 8192 * kMiB;
 constexpr std::uint64_t kWorkerProcesses = 128;
+// All the worker's processes together (its cgroup): llvmpipe with a lab's largest textures.
+constexpr std::uint64_t kWorkerJailMemoryBytes = 3072 * kMiB;
 constexpr std::size_t kReadChunk = std::size_t(1) << 16;
 constexpr std::size_t kShownStderrChars = 2000;
 // The environment a GL back-end reads; nothing else of the grader's reaches the worker.
@@ -374,6 +376,7 @@ public:
         j.workDir = home;
         j.limits.cpuSeconds = kWorkerCpuSeconds;
         j.limits.memoryBytes = kWorkerMemoryBytes;
+        j.limits.jailMemoryBytes = kWorkerJailMemoryBytes;
         j.limits.processes = kWorkerProcesses;
         for (const char* name : kPassedEnvironment)
             if (const char* value = std::getenv(name)) j.env[name] = value;

@@ -311,9 +311,11 @@ std::string prairielearnJson(const std::vector<LabResult>& uncapped, const RunSu
     // plot do not is told where to find them.
     size_t bytes = dump(results).size();
     size_t index = 0;
+    std::vector<size_t> withImages;  // the tests given images, in order
     for (const LabResult& lab : labs)
         for (const TestResult& t : lab.tests) {
-            json& test = results["tests"][index++];
+            const size_t at = index++;
+            json& test = results["tests"][at];
             if (t.passed) continue;
             const auto addIfItFits = [&](const json& images, const std::string& elsewhere) {
                 size_t size = 0;
@@ -326,6 +328,7 @@ std::string prairielearnJson(const std::vector<LabResult>& uncapped, const RunSu
                 }
                 for (const json& image : images) test["images"].push_back(image);
                 bytes += size;
+                if (withImages.empty() || withImages.back() != at) withImages.push_back(at);
             };
             for (const ImageTriple& i : t.images) {
                 json images = json::array();
@@ -344,8 +347,17 @@ std::string prairielearnJson(const std::vector<LabResult>& uncapped, const RunSu
                             plot.function + ": the plot of yours against expected is in report.html; it would not fit "
                                             "PrairieLearn's 1 MB");
         }
-    const std::string text = dump(results);
-    // The notes' estimate should hold; if it did not, the file without images does.
+    // The estimate leaves out the file's indentation: where it fell short, the last tests'
+    // images go, one test at a time, until the file fits.
+    std::string text = dump(results);
+    while (text.size() > kPrairieLearnMaxBytes && !withImages.empty()) {
+        json& test = results["tests"][withImages.back()];
+        withImages.pop_back();
+        test["images"] = json::array();
+        test["message"] = test["message"].get<std::string>() + "\n(the images are in report.html; they would not fit "
+                                                               "PrairieLearn's 1 MB)";
+        text = dump(results);
+    }
     return text.size() <= kPrairieLearnMaxBytes ? text : dump(prairielearnMessages(labs, run));
 }
 

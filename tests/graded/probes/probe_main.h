@@ -15,8 +15,9 @@
 
 namespace probe {
 
-// Generous for any lab's meshes; a runaway allocation becomes std::bad_alloc, not swapping.
-inline constexpr rlim_t kProbeAddressSpaceBytes = rlim_t(4) << 30;
+// Generous for any lab's meshes and panoramas; a runaway allocation becomes std::bad_alloc, below
+// the memory the jail's cgroup allows all its processes (containment.h), not a kill at that limit.
+inline constexpr rlim_t kProbeAddressSpaceBytes = rlim_t(1) << 30;
 
 template <class Body>
 int runProbe(int argc, char** argv, Body body) {
