@@ -4,6 +4,7 @@
 #include <poll.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
@@ -421,9 +422,10 @@ private:
     [[noreturn]] void timedOut(double seconds, const std::vector<std::string>& files,
                                const std::vector<std::string>& calls) {
         stop();
-        std::vector<std::string> culprits;
+        std::vector<std::string> culprits;  // each once: a view's programs share their files
         for (const std::string& f : files)
-            if (labOfStudentFile(f) == config().lab) culprits.push_back(f);
+            if (labOfStudentFile(f) == config().lab && std::find(culprits.begin(), culprits.end(), f) == culprits.end())
+                culprits.push_back(f);
         if (culprits.empty())
             for (const std::string& f : sandbox::studentFiles())
                 if (labOfStudentFile(f) == config().lab) culprits.push_back(f);
