@@ -13,7 +13,7 @@ namespace {
 
 constexpr double kPollSeconds = 0.5;       // how often the student files are looked at
 constexpr double kCheckTimeoutSeconds = 600.0;  // a whole lab's check; each test has its own limit
-constexpr size_t kMessageChars = 160;
+constexpr size_t kMessageChars = 160;  // bytes
 
 double now() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -23,6 +23,17 @@ std::string firstLine(const std::string& text) {
     size_t start = text.find_first_not_of('\n');
     if (start == std::string::npos) return "";
     return text.substr(start, text.find('\n', start) - start);
+}
+
+// The panel's line: control characters (a submission's text may hold escapes) shown as '?',
+// and at most `bytes` bytes, never cut inside a UTF-8 character.
+std::string shownLine(const std::string& text, size_t bytes) {
+    std::string line;
+    for (const char c : text) line += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
+    if (line.size() <= bytes) return line;
+    size_t end = bytes;
+    while (end > 0 && (static_cast<unsigned char>(line[end]) & 0xC0) == 0x80) --end;  // a continuation byte
+    return line.substr(0, end);
 }
 
 }  // namespace
@@ -46,7 +57,7 @@ CheckSummary summarizeCheck(const std::string& resultsJson) {
         if (!t.is_object() || t.value("status", "") == "passed") continue;
         std::string name = t.value("name", "");
         name = name.substr(name.find(": ") == std::string::npos ? 0 : name.find(": ") + 2);
-        s.firstFailing = (name + ": " + firstLine(t.value("output", ""))).substr(0, kMessageChars);
+        s.firstFailing = shownLine(name + ": " + firstLine(t.value("output", "")), kMessageChars);
         break;
     }
     return s;

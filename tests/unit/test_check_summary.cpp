@@ -27,3 +27,12 @@ TEST(CheckSummary, WhatIsNotAResultsFileIsAProblemNotACrash) {
     for (const char* text : {"", "not json", "[1, 2]", R"({"score": 1})"})
         EXPECT_FALSE(summarizeCheck(text).problem.empty()) << text;
 }
+
+TEST(CheckSummary, TheLineHasNoControlCharacterAndNoHalfCharacter) {
+    // 159 bytes before 光 (three bytes), so that the 160-byte limit falls inside it.
+    const std::string name(147, 'n');
+    const CheckSummary s = summarizeCheck(R"({"score": 0, "max_score": 1, "tests": [{"name": "a: )" + name +
+                                          R"(", "status": "failed", "output": "\u001b[1A\rPASS 光线"}]})");
+    EXPECT_EQ(s.firstFailing, name + ": ?[1A?PASS ");
+    EXPECT_EQ(s.firstFailing.find('\x1b'), std::string::npos);
+}
