@@ -259,7 +259,7 @@ Jailed jailAt(Containment level, const std::vector<std::string>& argv, const Jai
     const std::string workDir = namespaces ? "" : j.workDir;
     // Without namespaces Landlock is the jail's view of the file system, where the kernel has it.
     const bool landlock = !namespaces && landlockAbi() > 0;
-    const LandlockRules rules = landlockRules(j.readOnly, j.writable);
+    const LandlockRules rules = landlock ? landlockRules(j.readOnly, j.writable) : LandlockRules{};
     o.newSession = true;
     o.inChild = [limits, processes, uid, program, workDir, namespaces, landlock, rules, joinCgroup](const char*& why) {
         const auto failed = [&why](const char* step) {
