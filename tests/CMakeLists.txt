@@ -214,6 +214,13 @@ add_test(NAME mistakes
                  --root "${CMAKE_SOURCE_DIR}")
 set_tests_properties(mistakes PROPERTIES TIMEOUT 120)
 
+# scripts/install-deps on each distribution it knows, with stand-ins for dpkg and apt (it
+# changes nothing here): the one line a student without root is told, what Debian testing lacks.
+add_test(NAME install_deps
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/install/check_install_deps.py"
+                 --root "${CMAKE_SOURCE_DIR}")
+set_tests_properties(install_deps PROPERTIES TIMEOUT 120)
+
 # Finding a student's files in what they handed in (scripts/submission_files.py), hostile
 # uploads included; no GL, no grader.
 add_test(NAME submission_files

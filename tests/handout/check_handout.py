@@ -2,7 +2,9 @@
 """Proves ./sandbox handout: the repository a student gets holds no line of any reference
 solution or C++ oracle, builds, runs every lab, and its ./sandbox check 1 fails the starter and
 passes a correct submission (so do checks 2 to 5, labs 04 and 05 with the student's C++); the
-instructor's commands and --solution say clearly that the reference is not there.
+instructor's commands and --solution say clearly that the reference is not there. The quick
+start (run 01_diffuse, check 1) also works for a student without root: with user namespaces
+(the check's jail is bubblewrap's) and where they are refused (limits-only, and it says so).
 
     check_handout.py --root ROOT --build BUILD
 
@@ -26,6 +28,8 @@ NOT_CODE = ("#", "//", "/*", "*")
 CODE_MARKS = ("(", "=")
 ORACLE = re.compile(r"tests/graded/[^/]*oracle[^/]*\.h$")
 STEP_TIMEOUT_S = 1500
+# A student without root: an unnamed uid, as on a machine the student does not administer.
+STUDENT_UID = 64123
 failures = []
 
 
@@ -83,13 +87,55 @@ def check_no_secrets(root, handout):
     print(f"looked for {len(secrets)} solution and oracle lines in the handout")
 
 
-def sandbox(handout, *args, expect=0):
-    done = subprocess.run([os.path.join(handout, "sandbox"), *args], cwd=handout, capture_output=True, text=True,
-                          timeout=STEP_TIMEOUT_S, env=dict(os.environ, SANDBOX_BUILD_DIR=os.path.join(handout, "build")))
+def sandbox(handout, *args, expect=0, prefix=(), env=None):
+    env = dict(os.environ, SANDBOX_BUILD_DIR=os.path.join(handout, "build"), **(env or {}))
+    done = subprocess.run([*prefix, os.path.join(handout, "sandbox"), *args], cwd=handout, capture_output=True,
+                          text=True, timeout=STEP_TIMEOUT_S, env=env)
     if done.returncode != expect:
-        fail(f"./sandbox {' '.join(args)} in the handout exited {done.returncode}, not {expect}:\n"
+        fail(f"{' '.join(prefix)} ./sandbox {' '.join(args)} in the handout exited {done.returncode}, not {expect}:\n"
              f"{done.stdout[-3000:]}\n{done.stderr[-3000:]}")
     return done
+
+
+def chown_tree(path, uid):
+    for top, dirs, files in os.walk(path):
+        for name in [top, *(os.path.join(top, n) for n in dirs + files)]:
+            os.lchown(name, uid, uid)
+
+
+def check_without_root(work, handout):
+    """The quick start as a student without root (run as STUDENT_UID when this runs as root):
+    the check's jail is bubblewrap's, through an unprivileged user namespace; and with user
+    namespaces refused (bubblewrap's --disable-userns), the check still works, limits-only,
+    and says so."""
+    prefix = []
+    if os.geteuid() == 0:
+        os.chmod(work, 0o755)
+        chown_tree(handout, STUDENT_UID)
+        prefix = ["setpriv", f"--reuid={STUDENT_UID}", f"--regid={STUDENT_UID}", "--clear-groups"]
+    home = os.path.join(handout, "out", "home")  # the Mesa shader cache, a student's own
+    os.makedirs(home, exist_ok=True)
+    env = {"HOME": home}
+    try:
+        ran = sandbox(handout, "run", "01_diffuse", "--headless", prefix=prefix, env=env)
+        if ran.returncode == 0 and not os.path.isfile(os.path.join(handout, "out", "01_diffuse", "shaded.png")):
+            fail("./sandbox run 01_diffuse without root wrote no out/01_diffuse/shaded.png")
+        checked = sandbox(handout, "check", "1", prefix=prefix, env=env)
+        check_score(handout, "01_diffuse", want_full=False)
+        if "namespaces: student code ran in bubblewrap" not in checked.stdout + checked.stderr:
+            fail(f"./sandbox check 1 without root did not jail in bubblewrap:\n{checked.stdout[-2000:]}")
+        # The kernel refusing user namespaces (a distribution's policy): bubblewrap's own
+        # user namespace that allows no further one, the student's uid inside it.
+        refused = ["bwrap", "--bind", "/", "/", "--dev", "/dev", "--proc", "/proc", "--unshare-user",
+                   "--disable-userns", "--uid", str(os.geteuid() or STUDENT_UID), "--"]
+        checked = sandbox(handout, "check", "1", prefix=prefix + refused, env=env)
+        check_score(handout, "01_diffuse", want_full=False)
+        if "limits-only" not in checked.stdout + checked.stderr:
+            fail(f"./sandbox check 1 with user namespaces refused does not say limits-only:\n{checked.stdout[-2000:]}")
+        print("quick start without root: run and check 1 passed, with namespaces and limits-only")
+    finally:
+        if prefix:
+            chown_tree(handout, 0)
 
 
 def check_score(handout, lab, want_full):
@@ -170,6 +216,7 @@ def main():
 
         sandbox(handout, "check", "1")
         check_score(handout, "01_diffuse", want_full=False)
+        check_without_root(work, handout)
         shutil.copy(os.path.join(args.root, "shaders", "solutions", "01_diffuse", "diffuse.glsl"),
                     os.path.join(handout, "shaders", "01_diffuse", "diffuse.glsl"))
         sandbox(handout, "check", "1")

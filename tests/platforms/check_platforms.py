@@ -3,13 +3,16 @@
 platform runs it, in a temporary folder that stands in for the platform's layout.
 
     check_platforms.py --root ROOT --build BUILD [--labs 1,2] [--only gradescope,...] [--keep]
+                       [--in-distro RELEASE]
 
 - Gradescope: the zip unpacked to <tmp>/autograder/source, its setup.sh run for real (it builds
   the grader from the zip's sources), then run_autograder (copied to <tmp>/autograder, as
   Gradescope does) for submissions put in <tmp>/autograder/submission: a flat upload of the
   reference solutions, a folder mirroring the repository with a typical mistake, one .zip, a
   partial and an empty upload, and an install without its grader. Student code runs as on
-  Gradescope, as root without namespaces (SANDBOX_CONTAINMENT=dropped-user).
+  Gradescope, as root without namespaces (SANDBOX_CONTAINMENT=dropped-user). With --in-distro,
+  setup.sh and run_autograder run in a minimal Debian (.ci/distro) that has only what setup.sh
+  installs, as on Gradescope's image: a package setup.sh forgets fails there.
 - PrairieLearn: the entrypoint of the package's tree, unchanged, with GRADE_ROOT=<tmp>/grade
   (results/ not made beforehand) and the build's grader, for the same kinds of submission,
   the starters of every lab (many failing images: the 1 MB limit) and a missing grader.
@@ -301,6 +304,56 @@ def check_gradescope(root, build, labs, work, cases, declared, mistake, missing)
               f"gradescope without its grader: {results}")
 
 
+
+# Inside a minimal Debian (.ci/distro): only what setup.sh installs is there. setup.sh, then
+# run_autograder for each case, as Gradescope runs them; the results come back through /out.
+GRADESCOPE_IN_DISTRO = r"""set -u
+mkdir -p /autograder
+cp -a /src/package /autograder/source
+bash /autograder/source/setup.sh >/out/setup.log 2>&1; echo $? >/out/setup.rc
+[ "$(cat /out/setup.rc)" = 0 ] || exit 0
+cp /autograder/source/run_autograder /autograder/run_autograder
+for case in /src/cases/*; do
+  name=$(basename "$case")
+  rm -rf /autograder/submission /autograder/results
+  cp -a "$case" /autograder/submission
+  (cd /autograder && SANDBOX_CONTAINMENT=dropped-user ./run_autograder) >"/out/$name.log" 2>&1
+  echo $? >"/out/$name.rc"
+  cp /autograder/results/results.json "/out/$name.json" 2>/dev/null
+done
+"""
+
+
+def check_gradescope_in_distro(root, build, labs, work, cases, declared, mistake, missing, release):
+    """The package's setup.sh and run_autograder in a minimal Debian RELEASE that has only what
+    setup.sh itself installs: a package it forgets fails here."""
+    package = os.path.join(work, "gradescope.zip")
+    if not make_package(root, build, labs, "gradescope", package):
+        return
+    tree = os.path.join(work, "distro-tree")
+    os.makedirs(os.path.join(tree, "package"))
+    done = run(["unzip", "-q", package, "-d", os.path.join(tree, "package")], "unzip")
+    check(done.returncode == 0, f"unzip failed: {done.stderr.strip()}")
+    for case, folder in cases.items():
+        shutil.copytree(folder, os.path.join(tree, "cases", case))
+    out = os.path.join(work, "distro-out")
+    done = run([os.path.join(root, ".ci", "distro"), "--out", out, release, os.path.join(work, "distro-run"), tree,
+                "--", "bash", "-c", GRADESCOPE_IN_DISTRO],
+               f"gradescope in a minimal {release}: setup.sh and run_autograder", timeout=SETUP_TIMEOUT_S + RUN_TIMEOUT_S)
+    check(done.returncode == 0, f".ci/distro {release} exited {done.returncode}: {done.stderr[-2000:]}")
+
+    def read(name):
+        path = os.path.join(out, name)
+        return open(path, encoding="utf-8", errors="replace").read() if os.path.exists(path) else ""
+    if not check(read("setup.rc").strip() == "0", f"setup.sh in {release} failed: {read('setup.log')[-3000:]}"):
+        return
+    for case in cases:
+        check(read(f"{case}.rc").strip() == "0", f"run_autograder ({case}) in {release}: {read(case + '.log')[-2000:]}")
+        results = read_json(os.path.join(out, f"{case}.json"), f"gradescope {case} in {release}")
+        if results is not None:
+            check_gradescope_results(results, case, declared, labs, mistake, missing)
+
+
 # ---- PrairieLearn
 
 def check_prairielearn_results(results, size, case, declared, mistake, missing, every_lab):
@@ -555,6 +608,8 @@ def main():
     parser.add_argument("--labs", default="1,2", help="the packages' labs (default 1,2)")
     parser.add_argument("--only", default=",".join(PARTS), help=f"some of {','.join(PARTS)} (default: all)")
     parser.add_argument("--keep", action="store_true", help="keep the temporary folder")
+    parser.add_argument("--in-distro", metavar="RELEASE",
+                        help="Gradescope's package in a minimal Debian RELEASE (.ci/distro, root), not here")
     a = parser.parse_args()
     root, build = os.path.abspath(a.root), os.path.abspath(a.build)
     labs = sorted({int(x) for x in a.labs.split(",")})
@@ -571,7 +626,9 @@ def main():
             check_prairielearn(root, build, labs, work, cases, declared, mistake, missing)
         if "classroom" in only:
             check_classroom(root, build, labs, work, declared)
-        if "gradescope" in only:
+        if "gradescope" in only and a.in_distro:
+            check_gradescope_in_distro(root, build, labs, work, cases, declared, mistake, missing, a.in_distro)
+        elif "gradescope" in only:
             check_gradescope(root, build, labs, work, cases, declared, mistake, missing)
     finally:
         if a.keep:

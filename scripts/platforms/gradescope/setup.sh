@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Gradescope runs this once, as root, when it builds the autograder's image (Ubuntu 22.04, its
 # default base image): it installs the Ubuntu packages the grader needs that are not there
-# yet, and builds the grader (Release) from the instructor's tree in this zip. The zip also
+# yet (scripts/install-deps --grader), and builds the grader (Release) from the instructor's
+# tree in this zip. The zip also
 # holds the generated GL loader (glad/), since Ubuntu 22.04 has no glad 2 to generate it.
 # AUTOGRADER_ROOT (default /autograder) moves every path: the package's own test
 # (tests/platforms/check_platforms.py) runs this in a temporary folder.
@@ -9,16 +10,9 @@ set -euo pipefail
 
 ROOT="${AUTOGRADER_ROOT:-/autograder}"
 SRC="$ROOT/source"
-# Ubuntu 22.04's names (jammy, main and universe); dpkg says which are missing, so a machine
-# that has them all (Debian 12 with scripts/install-deps) installs nothing.
-packages=(
-  cmake g++ make pkg-config python3
-  libglfw3-dev libglm-dev libstb-dev libgtest-dev libtinyobjloader-dev libopenexr-dev nlohmann-json3-dev
-  libegl-dev libosmesa6-dev libegl-mesa0 libgl1-mesa-dri
-  bubblewrap libseccomp-dev
-  xplanet-images
-)
-bash "$SRC/scripts/install-deps" "${packages[@]}"
+# What building and running the grader needs, by Ubuntu 22.04's names (install-deps knows
+# them); a machine that has them all (Debian 12 with scripts/install-deps) installs nothing.
+bash "$SRC/scripts/install-deps" --grader
 
 # The zip may have lost the files' modes on the way.
 chmod +x "$SRC/run_autograder" "$SRC/sandbox" "$SRC/scripts/install-deps" 2>/dev/null || true
