@@ -67,8 +67,9 @@ get_property(lab_targets GLOBAL PROPERTY SANDBOX_LAB_TARGETS)
 # The result model and its writers are a library of their own, unit-tested without GL.
 add_library(grading_results STATIC grading/registry.cpp grading/diagnosis.cpp grading/results.cpp
                                    grading/worker_protocol.cpp grading/function_plot.cpp grading/plot_svg.cpp
-                                   grading/report_text.cpp grading/submission_text.cpp)
+                                   grading/report_text.cpp grading/submission_text.cpp grading/renderer_note.cpp)
 target_include_directories(grading_results PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/grading")
+target_include_directories(grading_results PRIVATE "${CMAKE_SOURCE_DIR}/common")  # image/compare.h's tolerance
 target_link_libraries(grading_results PUBLIC GTest::gtest glm::glm PRIVATE nlohmann_json::nlohmann_json)
 sandbox_fast_test_build(grading_results)
 if(TARGET unit_tests)

@@ -20,6 +20,11 @@ struct CompareOptions {
     bool compareAlpha = true;
 };
 
+// The share of a view's pixels that may be bad (see compareImages) with the view still
+// matching: none. A wrong formula may change only a highlight or a rim, a few pixels, and
+// correct files on one driver match to the pixel within the tolerances above.
+inline constexpr double kToleratedBadPixelShare = 0.0;
+
 struct CompareResult {
     int width = 0;
     int height = 0;
@@ -32,7 +37,9 @@ struct CompareResult {
     // the tolerance) through yellow to white (255 apart), so every bad pixel stands out.
     Image diff;
 
-    bool passed() const { return !sizeMismatch && badPixels == 0; }
+    bool passed() const {
+        return !sizeMismatch && badPixels <= kToleratedBadPixelShare * double(width) * double(height);
+    }
 };
 
 // A pixel (x, y) is bad when

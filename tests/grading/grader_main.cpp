@@ -23,12 +23,14 @@
 #include "app/lab_registry.h"
 #include "core/error.h"
 #include "containment.h"
+#include "context/context.h"
 #include "core/paths.h"
 #include "diagnosis.h"
 #include "gl_worker.h"
 #include "harness.h"
 #include "process/process.h"
 #include "registry.h"
+#include "renderer_note.h"
 #include "report_text.h"
 #include "results.h"
 #include "submission_text.h"
@@ -115,6 +117,17 @@ public:
     ReportingListener(int fd, double testSeconds) : file_(fdopen(fd, "w")), seconds_(testSeconds) {}
     ~ReportingListener() override {
         if (file_) std::fclose(file_);
+    }
+    // The GL this child draws the reference with; its GL worker draws the student's with the
+    // same ($SANDBOX_GL). Reported once, after the worker's environment made the context.
+    void OnEnvironmentsSetUpEnd(const ::testing::UnitTest&) override {
+        try {
+            glContext();
+            const sandbox::GLInfo info = sandbox::queryGLInfo();
+            write(rendererReportLine(rendererName(info.renderer, info.version)));
+        } catch (const std::exception&) {
+            // No context: the tests that need one say why.
+        }
     }
     void OnTestStart(const ::testing::TestInfo& info) override {
         currentImages().clear();
@@ -283,9 +296,10 @@ struct WallClockEnds {
 };
 
 // Runs `remaining` in children until each has a result in `done`: a child that crashes or
-// hangs costs the test it was in, and the tests after it run in a new child.
+// hangs costs the test it was in, and the tests after it run in a new child. `renderer`, when
+// given, gets the GL a child reported drawing with.
 WallClockEnds runTests(int lab, std::vector<GradedTestInfo> remaining, const Arguments& a, const std::string& self,
-                       Results& done) {
+                       Results& done, std::string* renderer = nullptr) {
     WallClockEnds ends;
     const auto note = [&](const std::string& name, WallClock how) {
         for (const auto& t : remaining)
@@ -294,6 +308,7 @@ WallClockEnds runTests(int lab, std::vector<GradedTestInfo> remaining, const Arg
     while (!remaining.empty()) {
         const ChildRun run = runChildOn(lab, remaining, a, self);
         const sandbox::ProcessResult& p = run.process;
+        if (renderer && !run.report.renderer.empty()) *renderer = run.report.renderer;
         for (const TestResult& r : run.report.finished) {
             done[r.test.fullName()] = r;
             if (r.wallClock != WallClock::None) note(r.test.fullName(), r.wallClock);
@@ -357,7 +372,7 @@ LabResult gradeLab(int lab, const Arguments& a, const std::string& self, bool no
         return result;
     }
     std::map<std::string, TestResult> done;
-    retryWallClockEnds(lab, runTests(lab, remaining, a, self, done), a, self, done);
+    retryWallClockEnds(lab, runTests(lab, remaining, a, self, done, &result.renderer), a, self, done);
     for (const GradedTestInfo& t : testsToRun(lab, a)) {
         TestResult r = done.count(t.fullName()) ? done[t.fullName()] : TestResult{t, false, "not run", {}};
         r.test = t;
@@ -370,6 +385,12 @@ void writeFile(const std::string& path, const std::string& text) {
     std::ofstream out(path);
     out << text;
     if (!out) throw sandbox::FileError(path + ": cannot write");
+}
+
+// The renderer RENDERER.txt names beside a handout's reference images; "" when it is not there.
+std::string shippedReferenceRenderer() {
+    const std::string file = referenceImageFolder() + "/" + kRendererFileName;
+    return sandbox::fileExists(file) ? rendererOfReferenceText(sandbox::readTextFile(file)) : "";
 }
 
 // dropped-user: what student code must not read is made unreadable to its users.
@@ -425,11 +446,19 @@ int runParent(const Arguments& a, const std::string& self) {
             if (!line.empty()) run.notes.push_back(line);
     }
     endJailedProcesses();
+    // The instructor's reference is rendered now, by the children's own GL; a handout's was not.
+    const bool referenceRenderedNow = haveReferenceSolutions();
+    std::string drew;
+    for (const LabResult& lab : labs)
+        if (drew.empty()) drew = lab.renderer;
+    const std::string reference = referenceRenderedNow ? drew : shippedReferenceRenderer();
+    for (LabResult& lab : labs) noteDriverDifference(lab, lab.renderer, reference);
     printTable(std::cout, labs, a.brief);
     const std::string output = runOutput(labs, run);
     if (output.find('\n') != std::string::npos)
         std::cout << "\n" << terminalText(output.substr(output.find('\n') + 1)) << "\n";
     std::cout << "\ncontainment: " << run.containmentText << "\n";
+    std::cout << terminalText(rendererLine(drew, reference, referenceRenderedNow)) << "\n";
     writeFile(a.out + "/results.json", gradescopeJson(labs, run));
     writeFile(a.out + "/prairielearn.json", prairielearnJson(labs, run));
     writeFile(a.out + "/classroom.json", classroomJson(labs, run));

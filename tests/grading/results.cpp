@@ -160,6 +160,10 @@ const char* statusOf(WallClock end) {
 
 std::string startLine(const GradedTestInfo& test) { return "start" + std::string(1, kField) + test.fullName() + "\n"; }
 
+std::string rendererReportLine(const std::string& renderer) {
+    return "renderer" + std::string(1, kField) + escapeLine(renderer) + "\n";
+}
+
 std::string endLine(const TestResult& r) {
     std::string images;
     for (const auto& i : r.images) {
@@ -182,6 +186,7 @@ ChildReport parseChildReport(const std::string& text) {
     for (std::string line; std::getline(in, line);) {
         const std::vector<std::string> f = split(line, std::string(1, kField));
         if (f.size() == 2 && f[0] == "start") report.started.push_back(unescapeLine(f[1]));
+        if (f.size() == 2 && f[0] == "renderer") report.renderer = unescapeLine(f[1]);
         if ((f.size() != kEndFields && f.size() != kEndFieldsWithoutPlots) || f[0] != "end") continue;
         TestResult r;
         const std::string full = unescapeLine(f[1]);

@@ -40,6 +40,7 @@ struct LabResult {
     int lab = 0;
     std::string labName;  // "01_diffuse"
     std::vector<TestResult> tests;
+    std::string renderer;  // the GL its child drew with (renderer_note.h), "" when none reported
     int score() const;
     int maxScore() const;
 };
@@ -48,9 +49,11 @@ struct LabResult {
 // child that dies mid-run still leaves every finished test readable.
 std::string startLine(const GradedTestInfo& test);
 std::string endLine(const TestResult& result);
+std::string rendererReportLine(const std::string& renderer);  // the GL the child draws with
 struct ChildReport {
     std::vector<std::string> started;  // full names, in order
     std::vector<TestResult> finished;  // `test` holds only suite and name
+    std::string renderer;              // "" when the child reported none
 };
 ChildReport parseChildReport(const std::string& text);
 

@@ -111,6 +111,20 @@ def check_score(handout, lab, want_full):
         fail(f"the starter of {lab} gets full marks in the handout's check")
 
 
+def check_renderer_line(handout, output):
+    """The check names the renderer it drew with beside RENDERER.txt's: on the machine that
+    made the handout, the same one (so the file is read as handout.py writes it)."""
+    with open(os.path.join(handout, "tests", "graded", "reference-images", "RENDERER.txt"), encoding="utf-8") as f:
+        recorded = re.search(r"^GL_RENDERER\s+(.+)$", f.read(), re.M)
+    lines = [line for line in output.splitlines() if line.startswith("renderer: ")]
+    if not recorded or len(lines) != 1 or recorded.group(1).strip() not in lines[0] \
+            or "as for the reference images" not in lines[0]:
+        fail(f"./sandbox check in the handout does not name the renderer of RENDERER.txt "
+             f"({recorded.group(1) if recorded else 'none recorded'}) as its own: {lines}")
+    else:
+        print(f"check in the handout: {lines[0]}")
+
+
 def check_progress(handout):
     """./sandbox progress in the handout, lab 01 done and the rest untouched: it knows the
     starters (starters.sha256) and the student's C++ files (labs/student-files.txt)."""
@@ -172,8 +186,9 @@ def main():
         check_score(handout, "01_diffuse", want_full=False)
         shutil.copy(os.path.join(args.root, "shaders", "solutions", "01_diffuse", "diffuse.glsl"),
                     os.path.join(handout, "shaders", "01_diffuse", "diffuse.glsl"))
-        sandbox(handout, "check", "1")
+        correct = sandbox(handout, "check", "1")
         check_score(handout, "01_diffuse", want_full=True)
+        check_renderer_line(handout, correct.stdout)
         check_progress(handout)
 
         # Lab 04 has the student's C++ too, which a handout's GL worker renders with: correct
