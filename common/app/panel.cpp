@@ -74,7 +74,12 @@ Panel::Panel(Context& context, bool visible) : visible_(visible) {
         io.Fonts->AddFontDefault();
         ImFontConfig merge;
         merge.MergeMode = true;
+#if IMGUI_VERSION_NUM >= 19198
+        // ImGui 1.92's atlas (19198) loads each glyph when it is first drawn: the whole font, no ranges.
+        io.Fonts->AddFontFromFileTTF(kCjkFont, kCjkFontPixels, &merge);
+#else
         io.Fonts->AddFontFromFileTTF(kCjkFont, kCjkFontPixels, &merge, io.Fonts->GetGlyphRangesChineseSimplifiedCommon());
+#endif
     }
     // After the context's callbacks: ImGui's call them first, then see the event itself.
     ImGui_ImplGlfw_InitForOpenGL(window, true);
@@ -110,18 +115,55 @@ PanelRequests Panel::draw(const PanelModel& model, Params& params) {
 
 namespace {
 
+// The draw data's lists: ImGui 1.89.8 (18973) made ImDrawData::CmdLists an ImVector of its own.
+std::vector<ImDrawList*> drawLists(const ImDrawData& all) {
+#if IMGUI_VERSION_NUM >= 18973
+    return std::vector<ImDrawList*>(all.CmdLists.begin(), all.CmdLists.end());
+#else
+    return std::vector<ImDrawList*>(all.CmdLists, all.CmdLists + all.CmdListsCount);
+#endif
+}
+
 // ImGui's draw data with only `lists` of `all`, drawn into the bound framebuffer.
-void renderLists(const ImDrawData& all, std::vector<ImDrawList*> lists) {
+void renderLists(const ImDrawData& all, const std::vector<ImDrawList*>& lists) {
     if (lists.empty()) return;
+#if IMGUI_VERSION_NUM >= 18973
+    ImDrawData part;  // its own ImVector of lists, filled as ImGui fills one
+    part.Valid = all.Valid;
+    part.DisplayPos = all.DisplayPos;
+    part.DisplaySize = all.DisplaySize;
+    part.FramebufferScale = all.FramebufferScale;
+    part.OwnerViewport = all.OwnerViewport;
+    for (ImDrawList* list : lists) part.AddDrawList(list);
+#if IMGUI_VERSION_NUM >= 19198
+    part.Textures = nullptr;  // updated once a frame before any part is drawn (updateTextures)
+#endif
+#else
     ImDrawData part = all;
-    part.CmdLists = lists.data();
-    part.CmdListsCount = int(lists.size());
+    std::vector<ImDrawList*> pointers = lists;
+    part.CmdLists = pointers.data();
+    part.CmdListsCount = int(pointers.size());
     part.TotalVtxCount = part.TotalIdxCount = 0;
     for (const ImDrawList* list : lists) {
         part.TotalVtxCount += list->VtxBuffer.Size;
         part.TotalIdxCount += list->IdxBuffer.Size;
     }
+#endif
     ImGui_ImplOpenGL3_RenderDrawData(&part);
+}
+
+// ImGui 1.92 (19198, IMGUI_HAS_TEXTURES) creates and updates its textures (the font atlas,
+// which grows as glyphs are first drawn) through the renderer. The panel draws a frame in
+// parts, so it makes the updates itself, once, before the first part: every texture a draw
+// command names then exists.
+void updateTextures(const ImDrawData& all) {
+#if IMGUI_VERSION_NUM >= 19198
+    if (!all.Textures) return;
+    for (ImTextureData* texture : *all.Textures)
+        if (texture->Status != ImTextureStatus_OK) ImGui_ImplOpenGL3_UpdateTexture(texture);
+#else
+    (void)all;  // the font texture is made by ImGui_ImplOpenGL3_NewFrame
+#endif
 }
 
 template <typename T>
@@ -152,10 +194,11 @@ std::string signature(const ImDrawList& list) {
 // texture only when its draw list changes, and copied onto the screen every frame (about
 // 0.5 ms): opaque, since a blended copy would cost as much again.
 void Panel::render(const ImDrawData& all) {
+    updateTextures(all);
     std::vector<ImDrawList*> run;
-    for (int i = 0; i < all.CmdListsCount; ++i) {
-        if (all.CmdLists[i] != panelList_) {
-            run.push_back(all.CmdLists[i]);
+    for (ImDrawList* list : drawLists(all)) {
+        if (list != panelList_) {
+            run.push_back(list);
             continue;
         }
         renderLists(all, run);

@@ -1,5 +1,6 @@
 #include "geometry/mesh.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>

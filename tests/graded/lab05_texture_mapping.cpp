@@ -168,7 +168,7 @@ void expectMatchesSpec(const std::string& function, const std::function<std::str
                        const std::string& hint) {
     auto [textures, cases] = makeTextureCases();
     TextureSeen seen{std::move(textures), std::move(cases), {}};
-    seen.got = graded::runStudent({tm::kTextureMappingFile}, perTexture(seen.textures.size(), call), seen.cases,
+    seen.got = graded::runStudent({tmap::kTextureMappingFile}, perTexture(seen.textures.size(), call), seen.cases,
                                   seen.textures);
     int wrong = 0;
     size_t shown = 0;
@@ -244,18 +244,18 @@ struct ScreenTriangle {
 };
 std::vector<ScreenTriangle> floorOnScreen(const sandbox::scene::Panel& panel) {
     const glm::mat4 toClip = sandbox::scene::fittedProjection(sandbox::scene::kLens, panel.aspect()) *
-                             sandbox::OrbitCamera(tm::kFloorEye, tm::kFloorTarget, sandbox::scene::kLens).view();
+                             sandbox::OrbitCamera(tmap::kFloorEye, tmap::kFloorTarget, sandbox::scene::kLens).view();
     constexpr std::array<std::array<int, 3>, 2> kTriangles = {{{0, 1, 2}, {0, 2, 3}}};  // scene.h
     std::vector<ScreenTriangle> triangles;
     for (const auto& corners : kTriangles) {
         ScreenTriangle t;
         for (int k = 0; k < 3; ++k) {
-            const glm::vec3 p = tm::kFloorCorners[size_t(corners[size_t(k)])];
+            const glm::vec3 p = tmap::kFloorCorners[size_t(corners[size_t(k)])];
             const glm::vec4 clip = toClip * glm::vec4(p, 1.0f);
             const glm::vec2 ndc = glm::vec2(clip) / clip.w;
             t.pixel[size_t(k)] = (ndc * 0.5f + 0.5f) * glm::vec2(panel.width, panel.height);
             t.w[k] = clip.w;
-            t.uv[size_t(k)] = tm::floorUv(p);
+            t.uv[size_t(k)] = tmap::floorUv(p);
         }
         triangles.push_back(t);
     }
@@ -281,8 +281,8 @@ struct BakedPoint {
 class BakedSphere {
 public:
     BakedSphere()
-        : mesh_(sandbox::makeUVSphere(sandbox::scene::kSphere.radius, tm::kBakeTessellation.segments,
-                                      tm::kBakeTessellation.rings)),
+        : mesh_(sandbox::makeUVSphere(sandbox::scene::kSphere.radius, tmap::kBakeTessellation.segments,
+                                      tmap::kBakeTessellation.rings)),
           cells_(size_t(kColumns * kRows)) {
         for (size_t t = 0; t + 2 < mesh_.indices.size(); t += 3) {  // each triangle in the cells its box touches
             const std::array<glm::vec2, 3> c = corners(t);
@@ -315,9 +315,9 @@ public:
 
 private:
     static constexpr int kCellTexels = 16;
-    static constexpr int kColumns = tm::kBakeWidth / kCellTexels, kRows = tm::kBakeHeight / kCellTexels;
+    static constexpr int kColumns = tmap::kBakeWidth / kCellTexels, kRows = tmap::kBakeHeight / kCellTexels;
     std::array<glm::vec2, 3> corners(size_t t) const {
-        const glm::vec2 size(tm::kBakeWidth, tm::kBakeHeight);
+        const glm::vec2 size(tmap::kBakeWidth, tmap::kBakeHeight);
         return {mesh_.uvs[mesh_.indices[t]] * size, mesh_.uvs[mesh_.indices[t + 1]] * size,
                 mesh_.uvs[mesh_.indices[t + 2]] * size};
     }
@@ -358,7 +358,7 @@ GRADED_DIAGNOSIS(Lab05, PerspectiveIsWorldLinear, PerspectiveSeen, seen) {
 GRADED_DIAGNOSIS(Lab05, PerspectiveViewIsPerspectiveCorrect, FloorSeen, seen) {
     constexpr int kSuspectLevels = 3;
     const sandbox::scene::Panel panel =
-        sandbox::scene::panelAt(tm::kPerspectiveLayout, kViews.width, kViews.height, kYourPanel);
+        sandbox::scene::panelAt(tmap::kPerspectiveLayout, kViews.width, kViews.height, kYourPanel);
     const std::vector<ScreenTriangle> triangles = floorOnScreen(panel);
     std::vector<size_t> explained(kPerspectiveSuspects.size(), 0);
     for (size_t i = 0; i < seen.wrong.size(); ++i) {
@@ -367,7 +367,7 @@ GRADED_DIAGNOSIS(Lab05, PerspectiveViewIsPerspectiveCorrect, FloorSeen, seen) {
             const glm::vec3 phi = weightsIn(centre, t.pixel[0], t.pixel[1], t.pixel[2]);
             if (std::min({phi.x, phi.y, phi.z}) < kInsideSlack) continue;
             for (size_t s = 0; s < kPerspectiveSuspects.size(); ++s) {
-                const glm::vec2 c = glm::clamp(kPerspectiveSuspects[s].uv(t.uv, t.w, phi) / tm::kFloorTiles, 0.0f, 1.0f);
+                const glm::vec2 c = glm::clamp(kPerspectiveSuspects[s].uv(t.uv, t.w, phi) / tmap::kFloorTiles, 0.0f, 1.0f);
                 const glm::ivec3 off = glm::abs(seen.yours[i] - glm::ivec3(glm::round(glm::vec3(c, 0.0f) * float(kMaxLevel))));
                 explained[s] += std::max({off.x, off.y, off.z}) <= kSuspectLevels;
             }
@@ -404,7 +404,7 @@ GRADED_TEST(Lab05, PerspectiveVaryingMatchesFormula, 3) {
                                     random.logUniform(kMinW, kMaxW), 0.0f)}});
     const auto uv = [](const GpuCase& c) { return glm::vec2(c.in[0]); };
     const auto w = [](const GpuCase& c) { return c.in[0].z; };
-    const auto got = graded::runStudent({tm::kTextureMappingFile}, "result = vec4(perspectiveVarying(in0.xy, in0.z), 0.0);", cases);
+    const auto got = graded::runStudent({tmap::kTextureMappingFile}, "result = vec4(perspectiveVarying(in0.xy, in0.z), 0.0);", cases);
     // Each component over what it divides, (u, v, 1): 1 / w for all three.
     const FunctionCheck check = withPlot(
         {"perspectiveVarying", [&](const GpuCase& c) { return glm::vec4(uv(c) / w(c), 1.0f / w(c), 0.0f); },
@@ -432,7 +432,7 @@ GRADED_TEST(Lab05, PerspectiveCorrectMatchesFormula, 3) {
         cases.push_back({{glm::vec4(uv * inverseW, inverseW, 0.0f)}});
     }
     const auto q = [](const GpuCase& c) { return glm::vec3(c.in[0]); };
-    const auto got = graded::runStudent({tm::kTextureMappingFile}, "result = vec4(perspectiveCorrect(in0.xyz), 0.0, 0.0);", cases);
+    const auto got = graded::runStudent({tmap::kTextureMappingFile}, "result = vec4(perspectiveCorrect(in0.xyz), 0.0, 0.0);", cases);
     // uv over the interpolated uv / w: w, the inverse of the interpolated 1 / w.
     const FunctionCheck check = withPlot(
         {"perspectiveCorrect", [&](const GpuCase& c) { return glm::vec4(glm::vec2(q(c)) / q(c).z, 0.0f, 0.0f); },
@@ -463,9 +463,9 @@ GRADED_TEST(Lab05, BakedTexelsMatchFormula, 5) {
     constexpr int kBakeLevels = 1;           // 8-bit texels, their mean rounded to 8 bits
     constexpr size_t kLeastProbes = 2000;
     const sandbox::Image image = studentView("bake");
-    const sandbox::scene::Panel panel = sandbox::scene::panelAt(tm::kBakeLayout, image.width, image.height, 0);
+    const sandbox::scene::Panel panel = sandbox::scene::panelAt(tmap::kBakeLayout, image.width, image.height, 0);
     // Where the panel letterboxes the texture (textured_draw.h's letterbox).
-    const glm::ivec2 shown(tm::kBakeWidth / kBakeMinification, tm::kBakeHeight / kBakeMinification);
+    const glm::ivec2 shown(tmap::kBakeWidth / kBakeMinification, tmap::kBakeHeight / kBakeMinification);
     const glm::ivec2 at(panel.x + (panel.width - shown.x) / 2, panel.y + (panel.height - shown.y) / 2);
     ASSERT_EQ(panel.width, shown.x) << "grader: the baked texture's panel is not kBakeMinification times smaller";
     const BakedSphere sphere;

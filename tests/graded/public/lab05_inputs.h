@@ -18,7 +18,7 @@
 
 namespace lab05 {
 
-namespace tm = texture_mapping;
+namespace tmap = texture_mapping;
 using grading::GpuCase;
 using grading::GpuTexture;
 using grading::TexelFilter;

@@ -56,7 +56,7 @@ using Call = std::function<std::string(const std::string& sampler)>;  // a vec4 
 void expectMatchesGl(const std::string& function, const Call& call, int channels, float tolerance,
                      const std::string& hint) {
     const auto [textures, cases] = makeTextureCases();
-    const auto yours = graded::runStudent({tm::kTextureMappingFile}, perTexture(textures.size(), call), cases, textures);
+    const auto yours = graded::runStudent({tmap::kTextureMappingFile}, perTexture(textures.size(), call), cases, textures);
     const auto gl = graded::runStudent({}, perTexture(textures.size(), [](const std::string& s) {
         return "texture(" + s + ", uv)";
     }), cases, textures);
@@ -126,7 +126,7 @@ GRADED_TEST(Lab05, PerspectiveIsWorldLinear, 5) {
     const std::vector<PerspectivePoint> points = makePerspectivePoints(random);
     std::vector<GpuCase> cases;
     for (const PerspectivePoint& p : points) cases.push_back(encode(p));
-    const auto got = graded::runStudent({tm::kTextureMappingFile}, kPerspectiveBody, cases);
+    const auto got = graded::runStudent({tmap::kTextureMappingFile}, kPerspectiveBody, cases);
     int wrong = 0;
     size_t shown = 0;
     for (size_t i = 0; i < points.size(); ++i) {
@@ -162,7 +162,7 @@ GRADED_TEST(Lab05, PerspectiveViewIsPerspectiveCorrect, 7) {
     constexpr int kBendLevels = 6;               // how far the affine uv is off there, at least
     constexpr float kBentShare = 0.5f;           // ... at this share of those pixels
     const sandbox::Image image = studentView("perspective");
-    const auto panel = [&](int i) { return sandbox::scene::panelAt(tm::kPerspectiveLayout, image.width, image.height, i); };
+    const auto panel = [&](int i) { return sandbox::scene::panelAt(tmap::kPerspectiveLayout, image.width, image.height, i); };
     const FloorView floor(panel(kYourPanel));
     const std::vector<FloorPixel> probes = floor.interior(kProbeStep);
     ASSERT_GE(probes.size(), kLeastProbes) << "grader: too few pixels of the perspective view show the floor";
@@ -172,7 +172,7 @@ GRADED_TEST(Lab05, PerspectiveViewIsPerspectiveCorrect, 7) {
     };
 
     // The lecture's claim, first: interpolated on the screen, the texture bends along the diagonal.
-    const glm::vec3 from = tm::kFloorCorners[0], to = tm::kFloorCorners[2];
+    const glm::vec3 from = tmap::kFloorCorners[0], to = tmap::kFloorCorners[2];
     int nearDiagonal = 0, bent = 0;
     for (const FloorPixel& f : probes) {
         const glm::vec3 d = to - from;
@@ -205,7 +205,7 @@ GRADED_TEST(Lab05, PerspectiveViewIsPerspectiveCorrect, 7) {
         if (std::max({off.x, off.y, off.z}) > most) most = std::max({off.x, off.y, off.z}), e = i;
     }
     const FloorPixel& f = seen.wrong[e];
-    const glm::vec2 uv = tm::floorUv(f.point);
+    const glm::vec2 uv = tmap::floorUv(f.point);
     std::string message =
         "透视校正插值 Perspective-correct interpolation: in the perspective view with --set uv_colours=true, the right "
         "panel (your perspectiveCorrect(perspectiveVarying(...))) must show the floor's true uv / tiles as (red, "
@@ -229,7 +229,7 @@ GRADED_TEST(Lab05, BakedDiffuseIsLive, 3) {
     constexpr int kLiveLevels = 2;  // 8-bit texels blended bilinearly, and the live pixel rounded
     constexpr size_t kLeastPixels = 1000;
     const sandbox::Image image = studentView("bake");
-    const auto panel = [&](int i) { return sandbox::scene::panelAt(tm::kBakeLayout, image.width, image.height, i); };
+    const auto panel = [&](int i) { return sandbox::scene::panelAt(tmap::kBakeLayout, image.width, image.height, i); };
     const sandbox::scene::Panel baked = panel(1), live = panel(2);
     const glm::ivec3 background(glm::round(sandbox::scene::kClearColour * float(kMaxLevel)));
     const auto sphereAround = [&](const sandbox::scene::Panel& p, int x, int y) {  // the 3x3 pixels around

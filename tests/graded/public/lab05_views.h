@@ -27,7 +27,7 @@ namespace lab05 {
 // term (ks = 0): what is left does not depend on the view, so the baked sphere must look as the
 // live one. The bake view's texture panel is kBakeMinification times smaller than the texture.
 inline constexpr int kBakeMinification = 4;
-inline const sandbox::RenderSettings kViews{tm::kBakeLayout.columns * tm::kBakeWidth / kBakeMinification, 260,
+inline const sandbox::RenderSettings kViews{tmap::kBakeLayout.columns * tmap::kBakeWidth / kBakeMinification, 260,
                                             {"uv_colours=true", "ks=0"}};
 inline const std::vector<std::string> kViewsTogether = {"spaces", "textured", "perspective", "filtering", "bake"};
 inline constexpr int kAffinePanel = 0, kYourPanel = 1;
@@ -51,12 +51,12 @@ public:
     explicit FloorView(const sandbox::scene::Panel& panel)
         : panel_(panel),
           toWorld_(glm::inverse(sandbox::scene::fittedProjection(sandbox::scene::kLens, panel.aspect()) *
-                                sandbox::OrbitCamera(tm::kFloorEye, tm::kFloorTarget, sandbox::scene::kLens).view())) {}
+                                sandbox::OrbitCamera(tmap::kFloorEye, tmap::kFloorTarget, sandbox::scene::kLens).view())) {}
 
     // Where the ray through the centre of panel pixel (x, y) meets the floor, if it does.
     std::optional<glm::vec3> at(int x, int y) const {
         const std::optional<glm::vec3> p = graded::pixelRayOnGround(toWorld_, panel_.width, panel_.height, x, y);
-        const bool onFloor = p && std::abs(p->x) < tm::kFloorHalfWidth && p->z < tm::kFloorNear && p->z > tm::kFloorFar;
+        const bool onFloor = p && std::abs(p->x) < tmap::kFloorHalfWidth && p->z < tmap::kFloorNear && p->z > tmap::kFloorFar;
         if (!onFloor) return std::nullopt;
         return p;
     }
@@ -81,7 +81,7 @@ private:
 
 // The colour the uv_colours view gives the floor point p: uv / kFloorTiles (red u, green v, blue 0).
 inline glm::ivec3 uvColourLevels(const glm::vec3& p) {
-    const glm::vec2 c = glm::clamp(tm::floorUv(p) / tm::kFloorTiles, 0.0f, 1.0f);
+    const glm::vec2 c = glm::clamp(tmap::floorUv(p) / tmap::kFloorTiles, 0.0f, 1.0f);
     return glm::ivec3(glm::round(glm::vec3(c, 0.0f) * float(kMaxLevel)));
 }
 
