@@ -8,6 +8,10 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
+# Every C++ target of the project's own (not glad's generated C) is -Wall -Wextra clean with
+# g++ and clang++ (scripts/build-variant builds it with -Werror).
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall>
+                    $<$<COMPILE_LANGUAGE:CXX>:-Wextra>)
 # ccache when present (it is optional): a rebuild after a clean or in a second clone is quick.
 # The precompiled headers need its pch_defines and time_macros sloppiness to be cached.
 find_program(SANDBOX_CCACHE ccache)
@@ -26,9 +30,20 @@ find_package(nlohmann_json 3.10 REQUIRED)  # grading: the platforms' results fil
 # lab 06: high-dynamic-range panoramas (.exr); pkg-config finds OpenEXR 3 (Debian 12) and 2.5 (Ubuntu 22.04)
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
-# OSMesa: header only at build time; the library is dlopen'ed at run time.
-find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+# Optional, each left out with one line that says what is lost (Linux-only or not packaged
+# everywhere). OSMesa needs nothing at build time: libOSMesa is dlopen'ed at run time, with
+# the few declarations of common/context/osmesa_api.h.
+# sandbox_optional_module(NAME module "what is lost"): pkg-config's module as PkgConfig::NAME
+# with SANDBOX_HAVE_NAME ON, or SANDBOX_HAVE_NAME OFF and one line saying what is lost.
+function(sandbox_optional_module name module lost)
+  pkg_check_modules(${name} QUIET IMPORTED_TARGET GLOBAL ${module})
+  set(SANDBOX_HAVE_${name} ${${name}_FOUND} PARENT_SCOPE)
+  if(NOT ${name}_FOUND)
+    message(STATUS "No ${lost}")
+  endif()
+endfunction()
+sandbox_optional_module(EGL egl "EGL (pkg-config egl, Debian's libegl-dev): no 'egl' headless back-end; headless runs use osmesa, or a hidden window when a display exists")
+sandbox_optional_module(IMGUI imgui "Dear ImGui (pkg-config imgui, Debian's libimgui-dev): labs run in a window without the panel")
 
 include(cmake/Glad.cmake)
 

@@ -19,12 +19,12 @@
 #include <vector>
 
 #include <glad/gl.h>
-// After glad: osmesa.h's own #include <GL/gl.h> is then a no-op.
-#include <GL/osmesa.h>
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <stb/stb_image_write.h>  // implementation in Debian's libstb.so
+
+#include "context/osmesa_api.h"  // OSMesa's few types and constants: no OSMesa header needed
 
 namespace {
 
@@ -52,8 +52,8 @@ const glm::vec3 kClearColour{0.08f, 0.08f, 0.10f}, kDepthClearColour{1.0f};
 // Kept to destroy the context on the way out, as the framework does.
 EGLDisplay gDisplay = EGL_NO_DISPLAY;
 EGLContext gEglContext = EGL_NO_CONTEXT;
-OSMesaContext gOSMesaContext = nullptr;
-decltype(&OSMesaDestroyContext) gOSMesaDestroyContext = nullptr;
+osmesa::Context gOSMesaContext = nullptr;
+osmesa::DestroyContextFn gOSMesaDestroyContext = nullptr;
 
 void destroyContext() {
     if (gEglContext != EGL_NO_CONTEXT) {
@@ -87,21 +87,21 @@ void createEgl() {
     gEglContext = context;
 }
 
-decltype(&OSMesaGetProcAddress) gOSMesaGetProcAddress = nullptr;
+osmesa::GetProcAddressFn gOSMesaGetProcAddress = nullptr;
 GLADapiproc osmesaGetProc(const char* name) { return reinterpret_cast<GLADapiproc>(gOSMesaGetProcAddress(name)); }
 
 void createOSMesa() {
     void* library = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
     if (!library) fail("osmesa: cannot dlopen libOSMesa.so.8");
-    auto create = reinterpret_cast<decltype(&OSMesaCreateContextAttribs)>(dlsym(library, "OSMesaCreateContextAttribs"));
-    auto makeCurrent = reinterpret_cast<decltype(&OSMesaMakeCurrent)>(dlsym(library, "OSMesaMakeCurrent"));
-    gOSMesaGetProcAddress = reinterpret_cast<decltype(&OSMesaGetProcAddress)>(dlsym(library, "OSMesaGetProcAddress"));
-    gOSMesaDestroyContext = reinterpret_cast<decltype(&OSMesaDestroyContext)>(dlsym(library, "OSMesaDestroyContext"));
+    auto create = reinterpret_cast<osmesa::CreateContextAttribsFn>(dlsym(library, "OSMesaCreateContextAttribs"));
+    auto makeCurrent = reinterpret_cast<osmesa::MakeCurrentFn>(dlsym(library, "OSMesaMakeCurrent"));
+    gOSMesaGetProcAddress = reinterpret_cast<osmesa::GetProcAddressFn>(dlsym(library, "OSMesaGetProcAddress"));
+    gOSMesaDestroyContext = reinterpret_cast<osmesa::DestroyContextFn>(dlsym(library, "OSMesaDestroyContext"));
     if (!create || !makeCurrent || !gOSMesaGetProcAddress || !gOSMesaDestroyContext) fail("osmesa: libOSMesa lacks a function");
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
-                           OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                           OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
-    OSMesaContext context = create(attribs, nullptr);
+    const int attribs[] = {osmesa::kFormat, osmesa::kRgba, osmesa::kDepthBits, 24,
+                           osmesa::kProfile, osmesa::kCoreProfile,
+                           osmesa::kContextMajorVersion, 3, osmesa::kContextMinorVersion, 3, 0};
+    osmesa::Context context = create(attribs, nullptr);
     if (!context) fail("osmesa: cannot create a GL 3.3 core context");
     static unsigned char pixel[4];  // OSMesa needs a buffer; drawing goes to the FBO
     if (!makeCurrent(context, pixel, GL_UNSIGNED_BYTE, 1, 1)) fail("osmesa: OSMesaMakeCurrent failed");

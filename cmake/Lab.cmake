@@ -23,7 +23,6 @@ function(sandbox_add_lab name)
   target_link_libraries(lab_${name} PUBLIC sandbox_common)
   # Private: every lab has a scene.h; others include it as "NN_name/scene.h" from labs/.
   target_include_directories(lab_${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_compile_options(lab_${name} PRIVATE -Wall -Wextra)
   target_precompile_headers(lab_${name} REUSE_FROM sandbox_common)
 
   add_executable(${name} "${PROJECT_SOURCE_DIR}/labs/lab_main.cpp")

@@ -2,8 +2,18 @@
 #   unit/ : common/ without GL              -> ctest "unit"
 #   gl/   : needs a GL context              -> ctest "gl.osmesa", "gl.egl"
 #   cli/  : runs the lab programs as a student would -> ctest "cli.osmesa", "cli.egl"
-# Every test that uses GL runs once per headless back-end, chosen by $SANDBOX_GL.
-set(SANDBOX_HEADLESS_BACKENDS osmesa egl)
+# Every test that uses GL runs once per headless back-end, chosen by $SANDBOX_GL: each one this
+# build has and this machine can start (osmesa: libOSMesa, which Mesa 25.1 removed).
+set(SANDBOX_HEADLESS_BACKENDS "")
+find_library(SANDBOX_OSMESA_LIBRARY NAMES OSMesa libOSMesa.so.8 libOSMesa.so.6)
+if(SANDBOX_OSMESA_LIBRARY)
+  list(APPEND SANDBOX_HEADLESS_BACKENDS osmesa)
+else()
+  message(STATUS "No libOSMesa (Debian's libosmesa6; Mesa 25.1 removed it): the tests' osmesa runs (gl.osmesa, cli.osmesa...) are not registered")
+endif()
+if(SANDBOX_HAVE_EGL)
+  list(APPEND SANDBOX_HEADLESS_BACKENDS egl)
+endif()  # else: the top CMakeLists.txt said there is no EGL; no gl.egl, cli.egl...
 
 # Test code is built for speed of building (its time goes into GL, not its own code): outside
 # Debug builds -O1 and no debug information (half the compile time of -O2 -g), and one
@@ -14,8 +24,12 @@ set(SANDBOX_TEST_PCH <gtest/gtest.h> <glm/glm.hpp> <glm/gtc/matrix_transform.hpp
     <functional> <map> <sstream> <string> <vector>)
 add_library(sandbox_test_pch OBJECT "${CMAKE_CURRENT_SOURCE_DIR}/grading/test_pch.cpp")
 target_link_libraries(sandbox_test_pch PRIVATE GTest::gtest glm::glm)
+# The tests name only the fields of a settings struct that differ from its defaults
+# ({256, 128} for a RenderSettings of that size): -Wextra's missing-field-initializers would
+# flag each of them, so it alone is off here.
 function(sandbox_fast_test_build target)
-  target_compile_options(${target} PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O1 -g0> -pthread -Winvalid-pch)
+  target_compile_options(${target} PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O1 -g0> -pthread -Winvalid-pch
+                                           -Wno-missing-field-initializers)
   if(target STREQUAL "sandbox_test_pch")
     target_precompile_headers(${target} PRIVATE ${SANDBOX_TEST_PCH})
   else()
@@ -76,11 +90,21 @@ if(TARGET unit_tests)
 endif()
 
 # What the grader and its GL worker share: the harness, both ends of the worker, containment.
-pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)
+# The system-call filter needs libseccomp; without it student code runs with no filter, and
+# the results' containment line says so (grading/syscall_filter_none.cpp).
+sandbox_optional_module(SECCOMP libseccomp "libseccomp (Debian's libseccomp-dev): the grader's student code runs with no syscall filter (its containment line says so), and the tamper tests are not registered")
+if(SANDBOX_HAVE_SECCOMP)
+  set(syscall_filter_source grading/syscall_filter.cpp)
+else()
+  set(syscall_filter_source grading/syscall_filter_none.cpp)
+endif()
 add_library(grading_engine STATIC grading/harness.cpp grading/gl_worker.cpp grading/containment.cpp
-            grading/syscall_filter.cpp grading/landlock.cpp grading/jail_cgroup.cpp)
+            ${syscall_filter_source} grading/landlock.cpp grading/jail_cgroup.cpp)
 target_include_directories(grading_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/grading" "${CMAKE_SOURCE_DIR}/labs")
-target_link_libraries(grading_engine PUBLIC grading_results sandbox_common GTest::gtest PkgConfig::SECCOMP)
+target_link_libraries(grading_engine PUBLIC grading_results sandbox_common GTest::gtest)
+if(SANDBOX_HAVE_SECCOMP)
+  target_link_libraries(grading_engine PRIVATE PkgConfig::SECCOMP)
+endif()
 sandbox_fast_test_build(grading_engine)
 
 # The GL worker (grading/gl_worker.h) runs student shaders jailed: a program of its own with
@@ -161,7 +185,7 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/resetup")
 endif()
 
 # The window's panel under an Xvfb of its own, driven by xdotool (keys, clicks), pictures by ImageMagick.
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/window")
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/window" AND SANDBOX_HAVE_IMGUI)
   add_test(NAME cli.window_panel
            COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/window/check_panel.py" "${CMAKE_BINARY_DIR}/bin"
                    "${CMAKE_SOURCE_DIR}")
@@ -240,19 +264,21 @@ set_tests_properties(handout PROPERTIES TIMEOUT 3000)
 # submissions that read the reference solutions, forge results.json, end the probe early,
 # exhaust processes, memory or output, or reach the network must each cost only their own
 # tests, under the containment chosen here and under the fallback without namespaces.
-add_test(NAME tamper
-         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/tamper/run_tamper.py" --grader $<TARGET_FILE:grader>)
-add_test(NAME tamper.dropped-user
-         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/tamper/run_tamper.py" --grader $<TARGET_FILE:grader>)
-set_tests_properties(tamper tamper.dropped-user PROPERTIES TIMEOUT 1800 SKIP_RETURN_CODE 77)
-set_tests_properties(tamper.dropped-user PROPERTIES ENVIRONMENT "SANDBOX_CONTAINMENT=dropped-user")
-# Without Landlock (a kernel before 5.13, a container that denies it) the jail shares the
-# machine's writable folders: what it leaves there must be removed after each run.
-add_test(NAME tamper.no-landlock
-         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/tamper/run_tamper.py" --grader $<TARGET_FILE:grader>
-                 --only 04_shading_frequency/shared_folders)
-set_tests_properties(tamper.no-landlock PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
-                     ENVIRONMENT "SANDBOX_CONTAINMENT=dropped-user;SANDBOX_LANDLOCK=off")
+if(SANDBOX_HAVE_SECCOMP)  # the defences the filter is part of
+  add_test(NAME tamper
+           COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/tamper/run_tamper.py" --grader $<TARGET_FILE:grader>)
+  add_test(NAME tamper.dropped-user
+           COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/tamper/run_tamper.py" --grader $<TARGET_FILE:grader>)
+  set_tests_properties(tamper tamper.dropped-user PROPERTIES TIMEOUT 1800 SKIP_RETURN_CODE 77)
+  set_tests_properties(tamper.dropped-user PROPERTIES ENVIRONMENT "SANDBOX_CONTAINMENT=dropped-user")
+  # Without Landlock (a kernel before 5.13, a container that denies it) the jail shares the
+  # machine's writable folders: what it leaves there must be removed after each run.
+  add_test(NAME tamper.no-landlock
+           COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/tamper/run_tamper.py" --grader $<TARGET_FILE:grader>
+                   --only 04_shading_frequency/shared_folders)
+  set_tests_properties(tamper.no-landlock PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE
+                       ENVIRONMENT "SANDBOX_CONTAINMENT=dropped-user;SANDBOX_LANDLOCK=off")
+endif()
 
 # A grade never depends on the machine's load or on another grader: two graders at once (one
 # with a /run of its own) beside CPU hogs, both full marks (tests/grading/check_load.py).

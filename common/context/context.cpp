@@ -25,6 +25,15 @@ std::string backendName(Backend b) {
     return "?";
 }
 
+namespace {
+
+// What makes a headless context possible, in Debian's package names.
+constexpr const char* kInstallHint =
+    "Install Mesa's EGL (libegl-mesa0 libgl1-mesa-dri, and libegl-dev to build the egl back-end) or "
+    "libosmesa6 (Mesa before 25.1), or run with a display (DISPLAY, e.g. under xvfb-run)";
+
+}  // namespace
+
 bool displayAvailable() {
     for (const char* var : {"DISPLAY", "WAYLAND_DISPLAY"}) {
         const char* value = std::getenv(var);
@@ -32,6 +41,8 @@ bool displayAvailable() {
     }
     return false;
 }
+
+bool headlessNeedsDisplay() { return !eglBuiltIn() && !osmesaLoadable(); }
 
 std::unique_ptr<Context> createContext(const ContextOptions& options) {
     switch (options.backend) {
@@ -41,17 +52,27 @@ std::unique_ptr<Context> createContext(const ContextOptions& options) {
         case Backend::Auto: break;
     }
     if (options.visible && displayAvailable()) return createGlfwContext(options);
-    // Headless: EGL first (maintained in Mesa), OSMesa when EGL cannot start.
-    try {
-        return createEglContext(options);
-    } catch (const ContextError& eglError) {
+    // Headless: EGL first (maintained in Mesa), OSMesa when EGL cannot start, and a hidden
+    // window when neither does (a build without EGL on a Mesa without OSMesa) but a display
+    // is there.
+    std::string tried;
+    for (const auto create : {createEglContext, createOSMesaContext}) {
         try {
-            return createOSMesaContext(options);
-        } catch (const ContextError& osmesaError) {
-            throw ContextError(std::string("no headless GL context: ") + eglError.what() + "; " +
-                               osmesaError.what());
+            return create(options);
+        } catch (const ContextError& e) {
+            tried += std::string(tried.empty() ? "" : "; ") + e.what();
         }
     }
+    if (displayAvailable()) {
+        ContextOptions hidden = options;
+        hidden.visible = false;
+        try {
+            return createGlfwContext(hidden);
+        } catch (const ContextError& e) {
+            tried += std::string("; ") + e.what();
+        }
+    }
+    throw ContextError("no headless GL context: " + tried + ". " + kInstallHint);
 }
 
 void loadGLFunctions(GLADloadfunc getProcAddress, const std::string& backend) {

@@ -66,10 +66,16 @@ public:
 // Throws ContextError naming the back-end, the reason and the other back-ends.
 std::unique_ptr<Context> createContext(const ContextOptions& options);
 
+// No headless back-end can start here: this build has no EGL and libOSMesa cannot be opened.
+// Auto then renders "headless" in a hidden window, which needs the display.
+bool headlessNeedsDisplay();
+
 // Back-end constructors (one file each); used by createContext.
 std::unique_ptr<Context> createGlfwContext(const ContextOptions& options);
 std::unique_ptr<Context> createEglContext(const ContextOptions& options);
 std::unique_ptr<Context> createOSMesaContext(const ContextOptions& options);
+bool eglBuiltIn();         // false in a build without EGL (context_egl_none.cpp)
+bool osmesaLoadable();     // libOSMesa opens (context_osmesa.cpp)
 
 struct GLInfo {
     std::string version, renderer, vendor, glsl;

@@ -143,6 +143,8 @@ private:
 
 }  // namespace
 
+bool eglBuiltIn() { return true; }
+
 std::unique_ptr<Context> createEglContext(const ContextOptions& options) {
     return std::make_unique<EglContextImpl>(options);
 }

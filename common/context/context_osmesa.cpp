@@ -8,9 +8,8 @@
 
 #include "context/context.h"
 #include "context/gl_loader.h"
+#include "context/osmesa_api.h"
 #include "core/error.h"
-// After glad (context/gl_loader.h): osmesa.h's own #include <GL/gl.h> is then a no-op.
-#include <GL/osmesa.h>
 
 namespace sandbox {
 namespace {
@@ -20,10 +19,10 @@ constexpr int kDepthBits = 24;
 
 struct OSMesaApi {
     void* library = nullptr;
-    decltype(&OSMesaCreateContextAttribs) createContextAttribs = nullptr;
-    decltype(&OSMesaMakeCurrent) makeCurrent = nullptr;
-    decltype(&OSMesaGetProcAddress) getProcAddress = nullptr;
-    decltype(&OSMesaDestroyContext) destroyContext = nullptr;
+    osmesa::CreateContextAttribsFn createContextAttribs = nullptr;
+    osmesa::MakeCurrentFn makeCurrent = nullptr;
+    osmesa::GetProcAddressFn getProcAddress = nullptr;
+    osmesa::DestroyContextFn destroyContext = nullptr;
 };
 
 // glad wants GLADapiproc(const char*); OSMesa's getter has its own pointer type.
@@ -64,11 +63,11 @@ class OSMesaContextImpl : public Context {
 public:
     explicit OSMesaContextImpl(const ContextOptions& options)
         : api_(loadApi()), width_(options.width), height_(options.height) {
-        const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA,
-                               OSMESA_DEPTH_BITS, kDepthBits,
-                               OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                               OSMESA_CONTEXT_MAJOR_VERSION, kGLMajor,
-                               OSMESA_CONTEXT_MINOR_VERSION, kGLMinor,
+        const int attribs[] = {osmesa::kFormat, osmesa::kRgba,
+                               osmesa::kDepthBits, kDepthBits,
+                               osmesa::kProfile, osmesa::kCoreProfile,
+                               osmesa::kContextMajorVersion, kGLMajor,
+                               osmesa::kContextMinorVersion, kGLMinor,
                                0};
         context_ = api_.createContextAttribs(attribs, nullptr);
         if (!context_)
@@ -91,12 +90,21 @@ public:
 
 private:
     OSMesaApi& api_;
-    OSMesaContext context_ = nullptr;
+    osmesa::Context context_ = nullptr;
     std::vector<unsigned char> buffer_;
     int width_, height_;
 };
 
 }  // namespace
+
+bool osmesaLoadable() {
+    try {
+        loadApi();
+        return true;
+    } catch (const ContextError&) {
+        return false;
+    }
+}
 
 std::unique_ptr<Context> createOSMesaContext(const ContextOptions& options) {
     return std::make_unique<OSMesaContextImpl>(options);

@@ -263,18 +263,12 @@ glm::vec3 faceNormalAt(const Scene& s, const Hit& h) {
 glm::vec3 interpolatedNormalAt(const Scene& s, const Hit& h) {
     return oracle::barycentric(vertexNormal(s, h, 0), vertexNormal(s, h, 1), vertexNormal(s, h, 2), h.phi);
 }
-// 平面着色: blinnPhong once, at the triangle's last vertex (GL's provoking vertex), with its face normal.
-glm::vec3 flatColour(const Scene& s, const Hit& h) { return shade(s, vertexOf(s, h, 2), faceNormalAt(s, h)); }
 // 高德洛着色: blinnPhong at the three vertices, blended with the barycentric weights.
 glm::vec3 vertexColour(const Scene& s, const Hit& h, int k) {
     return shade(s, vertexOf(s, h, k), oracle::renormalised(vertexNormal(s, h, k)));
 }
 glm::vec3 gouraudColour(const Scene& s, const Hit& h) {
     return oracle::barycentric(vertexColour(s, h, 0), vertexColour(s, h, 1), vertexColour(s, h, 2), h.phi);
-}
-// Phong 着色法: blinnPhong at the pixel, with the interpolated normal re-normalised.
-glm::vec3 phongColour(const Scene& s, const Hit& h) {
-    return shade(s, h.point, oracle::renormalised(interpolatedNormalAt(s, h)));
 }
 
 glm::ivec3 level(const glm::vec3& L) { return glm::ivec3(glm::round(glm::clamp(L, 0.0f, 1.0f) * float(kMaxLevel))); }

@@ -303,7 +303,7 @@ Mesh patch(graded::Random& random, int columns, int rows, bool mirrored) {
     constexpr float kMaxLean = 0.8f;                                         // tan of the largest lean
     constexpr float kMinUvScale = 0.05f, kMaxUvScale = 0.5f;                 // uv units per cell
     constexpr float kMaxStretch = 3.0f, kMaxShear = 0.4f;                    // v's scale to u's, and u's slant along j
-    constexpr float kMaxUvOffset = 3.0f, kEitherDiagonal = 0.5f;
+    constexpr float kMaxUvOffset = 3.0f;
     const vec3 up = random.unit(), ex = random.perpendicular(up);
     const vec3 ey = glm::cross(up, ex);  // right-handed: ex × ey = up
     const vec3 origin = random.point(kPlaceExtent);

@@ -6,7 +6,7 @@
 #include <dirent.h>
 #include <fcntl.h>
 #include <linux/filter.h>
-#include <seccomp.h>
+#include <linux/seccomp.h>
 #include <signal.h>
 #include <sys/file.h>
 #include <sys/mman.h>
@@ -208,7 +208,8 @@ std::vector<std::string> bubblewrapArguments(const Jail& j) {
                              "--size", tmpfsBytes, "--tmpfs", "/dev/shm", "--remount-ro", "/dev"});
     for (const std::string& p : j.readOnly) args.insert(args.end(), {"--ro-bind", p, p});
     for (const std::string& p : j.writable) args.insert(args.end(), {"--bind", p, p});
-    args.insert(args.end(), {"--remount-ro", "/", "--seccomp", std::to_string(kFilterFd)});
+    args.insert(args.end(), {"--remount-ro", "/"});
+    if (!syscallFilter().empty()) args.insert(args.end(), {"--seccomp", std::to_string(kFilterFd)});
     if (!j.workDir.empty()) args.insert(args.end(), {"--chdir", j.workDir});
     args.push_back("--");
     return args;
@@ -292,6 +293,7 @@ Jailed jailAt(Containment level, const std::vector<std::string>& argv, const Jai
             return failed("cannot become the student code's user");
         if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) != 0)
             return failed("prctl");
+        if (program->empty()) return true;  // a grader built without libseccomp
         if (namespaces) return passFilter(*program, why);  // bubblewrap sets it on the program
         sock_fprog fprog{static_cast<unsigned short>(program->size()), const_cast<sock_filter*>(program->data())};
         if (prctl(PR_SET_SECCOMP, SECCOMP_MODE_FILTER, &fprog) != 0) return failed("seccomp");
@@ -372,9 +374,12 @@ const char* containmentName(Containment level) {
 
 std::string describeContainment(Containment level) {
     const std::string asUser = isRoot() ? " as a user of its own," : "";
-    const std::string common = "limits on CPU time, memory, processes and file size, an allow-list of system calls "
-                               "(no io_uring, no network sockets, no namespaces, no ptrace, no inotify), every "
-                               "descriptor of the grader's closed";
+    const std::string filter = syscallFilterBuiltIn()
+                                   ? "an allow-list of system calls (no io_uring, no network sockets, no namespaces, "
+                                     "no ptrace, no inotify)"
+                                   : "no syscall filter (this grader was built without libseccomp)";
+    const std::string common = "limits on CPU time, memory, processes and file size, " + filter +
+                               ", every descriptor of the grader's closed";
     // What no level here bounds: said where the instructor reads the grade.
     const std::string unbounded =
         JailCgroup::available() ? ", the memory of all of a jail's processes together bounded (a cgroup per jail, " +
@@ -396,8 +401,9 @@ std::string describeContainment(Containment level) {
                                         "/run/lock was removed after it)") +
                    ", and every process of that user killed after it" + unbounded;
         case Containment::LimitsOnly:
-            return "limits-only: neither namespaces nor root here; student code ran with limits and the "
-                   "allow-list of system calls only (fine for a student's own check, not for grading a class)";
+            return std::string("limits-only: neither namespaces nor root here; student code ran with limits and ") +
+                   (syscallFilterBuiltIn() ? "the allow-list of system calls" : "no syscall filter (built without libseccomp)") +
+                   " only (fine for a student's own check, not for grading a class)";
         case Containment::None:
             return "none: student code ran uncontained (SANDBOX_CONTAINMENT=none)";
     }

@@ -18,6 +18,7 @@
 
 #include "app/lab_registry.h"
 #include "containment.h"
+#include "context/context.h"
 #include "core/error.h"
 #include "core/paths.h"
 #include "gl/gl.h"
@@ -60,6 +61,16 @@ constexpr const char* kWorkerProgram = "grader_gl_worker";
 // test's time): one per worker user, so that no other user's program can write to it.
 constexpr const char* kRootShaderCache = "/var/cache/sandbox-grading";
 constexpr const char* kUserShaderCache = "/.cache/sandbox-grading";
+
+// A build with no headless back-end that starts here renders in a hidden window (context.cpp
+// createContext): the worker is then given the display, X's sockets and its cookie, read-only.
+constexpr const char* kX11Sockets = "/tmp/.X11-unix";
+void passDisplay(Jail& j) {
+    for (const char* name : {"DISPLAY", "XAUTHORITY"})
+        if (const char* value = std::getenv(name); value && *value) j.env[name] = value;
+    if (fs::is_directory(kX11Sockets)) j.readOnly.push_back(kX11Sockets);
+    if (const char* cookie = std::getenv("XAUTHORITY"); cookie && fs::is_regular_file(cookie)) j.readOnly.push_back(cookie);
+}
 
 std::string workerShaderCache() {
     const unsigned uid = jailUid(Role::GlWorker);
@@ -381,6 +392,7 @@ public:
         j.limits.processes = kWorkerProcesses;
         for (const char* name : kPassedEnvironment)
             if (const char* value = std::getenv(name)) j.env[name] = value;
+        if (sandbox::headlessNeedsDisplay()) passDisplay(j);
         j.env["SANDBOX_ROOT"] = root;
         jailed_ = jail({exe, tree}, j);
         child_ = std::make_unique<sandbox::ChildProcess>(jailed_.argv, jailed_.options);

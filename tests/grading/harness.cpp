@@ -298,7 +298,7 @@ sandbox::Context& glContext() {
     static std::unique_ptr<sandbox::Context> context = [] {
         sandbox::ContextOptions options;
         const char* env = std::getenv("SANDBOX_GL");
-        options.backend = sandbox::parseBackend(env && *env ? env : "egl");
+        options.backend = sandbox::parseBackend(env && *env ? env : "auto");
         options.visible = false;
         options.width = options.height = 1;
         return sandbox::createContext(options);

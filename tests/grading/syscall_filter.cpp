@@ -93,4 +93,6 @@ const std::vector<sock_filter>& syscallFilter() {
     return program;
 }
 
+bool syscallFilterBuiltIn() { return true; }
+
 }  // namespace grading

@@ -12,7 +12,10 @@
 
 namespace grading {
 
-// Built once; throws std::runtime_error when libseccomp cannot build it.
+// Built once; throws std::runtime_error when libseccomp cannot build it. Empty in a grader
+// built without libseccomp (syscall_filter_none.cpp): student code then runs with no filter.
 const std::vector<sock_filter>& syscallFilter();
+// False in a grader built without libseccomp.
+bool syscallFilterBuiltIn();
 
 }  // namespace grading

@@ -73,7 +73,9 @@ void expectEveryCoordinateInside(const std::string& svg) {
             const double v = std::stod((*n)[0]);
             EXPECT_TRUE(std::isfinite(v)) << value;
             relative = (*a)[1] == "d" && index >= 2;
-            if (!relative) EXPECT_TRUE(v >= -kMargin && v <= kPlotSvgWidth + kMargin) << (*a)[1] << "=" << value;
+            if (!relative) {
+                EXPECT_TRUE(v >= -kMargin && v <= kPlotSvgWidth + kMargin) << (*a)[1] << "=" << value;
+            }
         }
     }
 }

@@ -109,16 +109,19 @@ TEST(SubmissionText, EveryResultsFileKeepsItsCapUnderAFlood) {
         for (const auto& f : files) {
             EXPECT_LE(f.text.size(), f.cap) << f.file << " with messages of " << bytes << " bytes";
             EXPECT_FALSE(hasRawControl(f.text)) << f.file;
-            if (bytes == kFloodBytes) EXPECT_GT(f.text.size(), f.cap / 4) << f.file << ": the room is used, not wasted";
+            if (bytes == kFloodBytes) {
+                EXPECT_GT(f.text.size(), f.cap / 4) << f.file << ": the room is used, not wasted";
+            }
         }
         for (const auto& f : {files[0], files[1], files[2]}) {
             const auto json = nlohmann::json::parse(f.text);  // throws unless whole
             const auto& tests = json["tests"];
             const std::string key = f.file == std::string("results.json") ? "output" : "message";
             ASSERT_EQ(tests.size(), std::size_t(kFloodedTests + 1)) << f.file;
-            if (bytes == kFloodBytes)
+            if (bytes == kFloodBytes) {
                 EXPECT_NE(tests[kFloodedTests - 1][key].get<std::string>().find("(shortened: "), std::string::npos)
-                << f.file << ": the last flooded message says it was shortened";
+                    << f.file << ": the last flooded message says it was shortened";
+            }
         }
         EXPECT_EQ(files[3].text.substr(files[3].text.size() - 14), "</testsuites>\n");
         EXPECT_EQ(files[4].text.substr(files[4].text.size() - 15), "</body></html>\n");

@@ -23,7 +23,7 @@ TEST(WorkerProtocol, RoundTripInAnyChunks) {
 }
 
 TEST(WorkerProtocol, MalformedInputIsAnError) {
-    for (const std::string bad : {std::string("kind x\n"), std::string(" 3\nabc"), std::string("kind -1\n"),
+    for (const std::string& bad : {std::string("kind x\n"), std::string(" 3\nabc"), std::string("kind -1\n"),
                                   std::string("kind 99999999999999\n"), std::string(100, 'a')}) {
         MessageReader reader;
         reader.feed(bad.data(), bad.size());
