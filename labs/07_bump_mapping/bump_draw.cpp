@@ -16,7 +16,6 @@ using sandbox::scene::setIfUsed;
 constexpr int kHeightUnit = 0, kNormalMapUnit = 1, kAlbedoUnit = 2;
 constexpr const char* kSurfaceVertex = "07_bump_mapping/surface.vert";
 constexpr int kPointsWidth = 512;  // texels a row of displaced.vert's picture holds, a vertex each
-constexpr const char* kBumpedFragment = "07_bump_mapping/bumped.frag";
 
 void bindTexture(const sandbox::Program& program, const char* sampler, const sandbox::Texture2D* texture, int unit) {
     if (!texture) return;

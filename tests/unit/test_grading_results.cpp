@@ -85,7 +85,7 @@ TEST(GradingResults, MessagesThatAreNotUtf8StillMakeValidJson) {
     auto labs = sampleLabs();
     labs[0].tests[1].message = "bad byte \xff\xfe here";
     for (const std::string& text : {gradescopeJson(labs, {}), prairielearnJson(labs, {}), classroomJson(labs, {})})
-        EXPECT_NO_THROW(nlohmann::json::parse(text)) << text;
+        EXPECT_TRUE(nlohmann::json::accept(text)) << text;
 }
 
 TEST(GradingResults, PrairieLearnScoreIsAShareAndNothingSubmittedIsNotGradable) {
