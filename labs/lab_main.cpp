@@ -10,5 +10,5 @@ int main(int argc, char** argv) {
         std::cerr << "a lab program must link exactly one lab, this one has " << labs.size() << "\n";
         return int(sandbox::ExitCode::Failure);
     }
-    return sandbox::runLab(*sandbox::makeLab(labs.front()), argc, argv);
+    return sandbox::runLab(sandbox::makeLab(labs.front()), argc, argv);
 }

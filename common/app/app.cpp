@@ -150,7 +150,8 @@ std::vector<Image> renderLabViews(Lab& lab, Context& context, const std::vector<
     return images;
 }
 
-int runLab(Lab& lab, int argc, char** argv) {
+int runLab(std::unique_ptr<Lab> owned, int argc, char** argv) {
+    Lab& lab = *owned;
     const std::string program = lab.name();
     try {
         const auto startRun = Clock::now();
@@ -182,6 +183,9 @@ int runLab(Lab& lab, int argc, char** argv) {
         co.visible = window;
         auto startContext = Clock::now();
         std::unique_ptr<Context> context = createContext(co);
+        // The lab's GL objects are deleted while its context is current: the lab goes before
+        // the context (a window's GL library may be unloaded with it).
+        const std::unique_ptr<Lab> labBeforeContext = std::move(owned);
         const double contextMs = msSince(startContext);
         const GLInfo info = queryGLInfo();
         if (o.info) {

@@ -123,6 +123,7 @@ std::vector<Image> renderLabViews(Lab& lab, Context& context, const std::vector<
 
 // Parses the command line, creates the context and runs the lab. Returns the exit code;
 // every error is one line on stderr naming the argument or file.
-int runLab(Lab& lab, int argc, char** argv);
+// The lab is destroyed before its GL context.
+int runLab(std::unique_ptr<Lab> lab, int argc, char** argv);
 
 }  // namespace sandbox

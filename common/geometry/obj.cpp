@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <locale>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -56,9 +57,18 @@ std::optional<double> parseNumber(std::string_view text) {
         if (!text.empty() && text.front() == '-') return std::nullopt;
     }
     double value = 0.0;
+#if defined(__cpp_lib_to_chars)
     const char* end = text.data() + text.size();
     const auto [stop, error] = std::from_chars(text.data(), end, value);
     if (error != std::errc() || stop != end || !std::isfinite(value)) return std::nullopt;
+#else
+    // A C++ library without from_chars for double (libc++ before 20): a stream in the
+    // classic locale, which must read the whole text.
+    std::istringstream in{std::string(text)};
+    in.imbue(std::locale::classic());
+    in >> value;
+    if (in.fail() || !in.eof() || !std::isfinite(value)) return std::nullopt;
+#endif
     return value;
 }
 

@@ -193,7 +193,8 @@ inline dvec4 toLightClip(const LightCamera& camera, const dvec3& world) {
 inline std::string probeInput(const std::vector<Case>& directional, const std::vector<Case>& spot) {
     std::ostringstream text;
     char line[256];
-    for (const auto& [label, cases] : {std::make_pair("directional", &directional), std::make_pair("spot", &spot)}) {
+    const std::pair<const char*, const std::vector<Case>*> groups[] = {{"directional", &directional}, {"spot", &spot}};
+    for (const auto& [label, cases] : groups) {
         text << label << " " << cases->size() << "\n";
         for (const Case& c : *cases) {
             const vec3 all[] = {c.light, c.sceneMin, c.sceneMax};
