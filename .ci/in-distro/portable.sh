@@ -4,8 +4,9 @@
 # bubblewrap), with clang, and the framework and labs with libc++ (macOS's C++ library).
 #   1. every package install-deps names but libegl-dev, libosmesa6-dev, libseccomp-dev and
 #      bubblewrap (Debian's GLFW needs libegl-dev: it is removed after, as macOS never has it);
-#   2. everything built with clang++, warnings as errors (scripts/build-variant clang), then a
-#      lab and check 1 in an invisible GLFW window under Xvfb, the only GL there is;
+#   2. as a student without root: everything built with clang++, warnings as errors
+#      (scripts/build-variant clang), then a lab and check 1 in an invisible GLFW window under
+#      Xvfb, the only GL there is;
 #   3. the framework and labs compiled against libc++ (scripts/build-variant libc++).
 set -euo pipefail
 . .ci/in-distro/common.sh
@@ -21,10 +22,21 @@ for p in "${LINUX_ONLY[@]}"; do
 done
 echo "portable: none of ${LINUX_ONLY[*]} is installed"
 
-SANDBOX_BUILD_DIR=/src/build-clang scripts/build-variant clang /src/build-clang
+# The rest as a student without root, as on macOS (no bubblewrap, no root: the check's
+# level is limits-only).
+STUDENT_UID=64125
+chown -R "$STUDENT_UID:$STUDENT_UID" /src
+chmod -R a+rwX /var/cache/ccache
+export CCACHE_UMASK=000 HOME=/tmp/student
+mkdir -p "$HOME" && chown "$STUDENT_UID:$STUDENT_UID" "$HOME"
+student() { setpriv --reuid="$STUDENT_UID" --regid="$STUDENT_UID" --clear-groups "$@"; }
+under_xvfb() { student xvfb-run -a -s "-screen 0 1280x1024x24" "$@"; }
+
+student scripts/build-variant clang /src/build-clang
 export SANDBOX_BUILD_DIR=/src/build-clang
-xvfb-run -a -s "-screen 0 1280x1024x24" ./sandbox run 01_diffuse --headless
+under_xvfb ./sandbox run 01_diffuse --headless
 test -s out/01_diffuse/shaded.png
-xvfb-run -a -s "-screen 0 1280x1024x24" ./sandbox check 1 | tee /tmp/check.log
-grep -q "limits\|dropped-user" /tmp/check.log
-scripts/build-variant libc++ /src/build-libc++
+under_xvfb ./sandbox check 1 | tee /tmp/check.log
+grep -q "containment: limits-only" /tmp/check.log
+grep -q "no syscall filter" /tmp/check.log
+student scripts/build-variant libc++ /src/build-libc++

@@ -7,7 +7,8 @@ what they were asked, and /etc/os-release is a file of each distribution's.
 
 - Everything installed: silent, exit 0.
 - A student without root, packages missing: names the distribution, prints the one
-  'sudo apt-get install ...' line with exactly the missing packages, exit 1, installs nothing.
+  'sudo apt-get install ...' line with exactly the missing packages, exit 1, installs nothing;
+  only optional ones missing: the same line, exit 0 (the build leaves out what they give).
 - Debian testing (no OSMesa in its Mesa): the package it lacks is named with what is lost, and
   is neither asked for nor installed; once the rest is there, it is not named again.
 - Root: apt-get update, then apt-get install with exactly the missing packages.
@@ -143,6 +144,12 @@ def main():
         fail(f"install-deps does not name the distribution it found: {done.stderr!r}")
     if installs(fake):
         fail(f"install-deps without root ran apt-get: {calls(fake)}")
+
+    # A student without root, only an optional package missing: told the line, not stopped.
+    fake, distro, args, _ = case("student-optional", [p for p in everything if p != "libimgui-dev"], distro="debian-13")
+    done = run(root, fake, distro, args)
+    if done.returncode != 0 or "sudo apt-get install libimgui-dev" not in done.stderr.splitlines():
+        fail(f"a student without root, only libimgui-dev missing: exit {done.returncode} (not 0), said {done.stderr!r}")
 
     # Debian testing: no OSMesa. Root installs the rest and names what is lost.
     missing = ["g++", "libosmesa6-dev", "bubblewrap"]
