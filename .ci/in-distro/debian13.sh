@@ -9,6 +9,8 @@ set -euo pipefail
 use_ccache
 ./sandbox run 01_diffuse --headless
 ./sandbox test -R '^(unit|gl\.egl|gl\.osmesa)$'
+# The whole build (the test command's) is -Wall -Wextra clean with GCC 14 too.
+! grep -n "warning:" build/build.log || { echo "debian13: the build has warnings (above)"; exit 1; }
 ./sandbox grade --lab 1 --solution --out /tmp/grade
 full_marks /tmp/grade/results.json "lab 01's reference, graded"
 ./sandbox handout /tmp/handout
