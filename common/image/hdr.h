@@ -1,6 +1,6 @@
 #pragma once
 // High-dynamic-range images (panoramas with the sun thousands of times brighter than the
-// sky): Radiance .hdr through stb_image, OpenEXR .exr through the OpenEXR library, as linear
+// sky): Radiance .hdr (RGBE, decoded here), OpenEXR .exr through the OpenEXR library, as linear
 // RGBA floats; and the tone mapping that turns one into an 8-bit Image for display.
 #include <string>
 
