@@ -2,6 +2,7 @@
 // lab must survive that: the same pictures after it, and no GL objects or programs piling up.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 #include <string>
 #include <vector>
@@ -17,8 +18,12 @@ namespace {
 
 constexpr int kSize = 96;
 constexpr int kSetupsAgain = 3;
+// Names asked at least: a driver may hand out the lowest free name again (Mesa 25), so a
+// name made now is not always above every live one.
+constexpr GLuint kNamesAsked = 1 << 14;
 
-// How many GL objects of each kind are alive: every name up to the newest one is asked.
+// How many GL objects of each kind are alive: every name up to the newest one, and at least
+// kNamesAsked, is asked.
 struct LiveObjects {
     int textures = 0, buffers = 0, vertexArrays = 0, framebuffers = 0, renderbuffers = 0, programs = 0;
     bool operator==(const LiveObjects& o) const {
@@ -38,7 +43,7 @@ int countLive(void (*gen)(GLsizei, GLuint*), void (*del)(GLsizei, const GLuint*)
     gen(1, &newest);
     del(1, &newest);
     int live = 0;
-    for (GLuint name = 1; name < newest; ++name) live += is(name) ? 1 : 0;
+    for (GLuint name = 1; name < std::max(newest, kNamesAsked); ++name) live += is(name) ? 1 : 0;
     return live;
 }
 
@@ -51,7 +56,7 @@ LiveObjects liveObjects() {
     l.renderbuffers = countLive(glGenRenderbuffers, glDeleteRenderbuffers, glIsRenderbuffer);
     const GLuint newest = glCreateProgram();  // programs and shaders share one name counter
     glDeleteProgram(newest);
-    for (GLuint name = 1; name < newest; ++name) l.programs += glIsProgram(name) ? 1 : 0;
+    for (GLuint name = 1; name < std::max(newest, kNamesAsked); ++name) l.programs += glIsProgram(name) ? 1 : 0;
     return l;
 }
 
