@@ -64,7 +64,10 @@ def starter_digests(root, paths):
         return {name.strip(): digest for digest, name in pairs if name.strip() in paths}
     digests = {}
     for path in paths:
-        shown = subprocess.run(["git", "-C", root, "show", f"HEAD:{path}"], capture_output=True, check=False)
+        try:
+            shown = subprocess.run(["git", "-C", root, "show", f"HEAD:{path}"], capture_output=True, check=False)
+        except OSError:  # no git: no starter known, so the lab counts as started
+            return digests
         if shown.returncode == 0:
             digests[path] = hashlib.sha256(shown.stdout).hexdigest()
     return digests
